@@ -1,0 +1,15 @@
+package rt.accel;
+
+/** The nearest hit found so far along a ray; one per thread, reused for every ray. */
+public final class Hit {
+    public static final int SPHERE = 0, TRIANGLE = 1, PLANE = 2;
+
+    /** Ray parameter of the hit. */
+    public double t;
+    /** {@link #SPHERE}, {@link #TRIANGLE} or {@link #PLANE}. */
+    public int kind;
+    /** Index of the primitive within its kind. */
+    public int index;
+    /** Barycentric weights of a triangle's corners a, b, c. */
+    public double wa, wb, wc;
+}

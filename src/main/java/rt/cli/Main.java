@@ -1,0 +1,187 @@
+package rt.cli;
+
+import java.io.BufferedOutputStream;
+import java.io.FileDescriptor;
+import java.io.FileOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.io.PrintStream;
+import java.io.SequenceInputStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.concurrent.Callable;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import rt.output.PngWriter;
+import rt.parse.Diagnostic;
+import rt.parse.ReadResult;
+import rt.parse.SceneReader;
+import rt.render.Image;
+import rt.render.Mode;
+import rt.render.RayStats;
+import rt.render.RenderOptions;
+import rt.render.Renderer;
+
+/** {@code java -jar rt.jar [options] [FILE...] < scene.rts > out.png} */
+@Command(name = "rt", mixinStandardHelpOptions = true, versionProvider = Main.Version.class, sortOptions = false,
+        description = {
+            "Renders an RTS scene (read from standard input, or from the FILEs concatenated in order)",
+            "and writes a PNG image to standard output or to the --output file.", ""},
+        footer = {"", "Exit status: 0 image written; 1 --strict and the input had problems; 2 bad command line;",
+            "3 input unreadable, output unwritable or a terminal; 4 internal error.",
+            "Messages about the input go to standard error as rts:LINE: warning|error: text."})
+public final class Main implements Callable<Integer> {
+    @Parameters(arity = "0..*", paramLabel = "FILE", description = "scene files, read in order as one input (default: standard input)")
+    private List<Path> files = new ArrayList<>();
+
+    @Option(names = {"-o", "--output"}, paramLabel = "FILE", description = "write the PNG here instead of standard output")
+    private Path output;
+
+    @Option(names = "--size", paramLabel = "WxH", converter = SizeConverter.class, description = "image size (default: 512x512)")
+    private int[] size = {512, 512};
+
+    @Option(names = "--threads", paramLabel = "N", description = "render threads (default: all cores, ${DEFAULT-VALUE}); the image is the same for any N")
+    private int threads = Runtime.getRuntime().availableProcessors();
+
+    @Option(names = "--spp", paramLabel = "N", description = "samples per pixel, stratified over the pixel (default: 1, the reference)")
+    private int samples = 1;
+
+    @Option(names = "--precise", description = "precise mode: renormalised curved-triangle normals, scale-aware shadow rays")
+    private boolean precise;
+
+    @Option(names = "--strict", description = "any warning or error in the input: exit 1 without writing an image")
+    private boolean strict;
+
+    @Option(names = "--stats", description = "print scene, acceleration and ray statistics to standard error")
+    private boolean stats;
+
+    private final PrintStream err;
+
+    Main(PrintStream err) { this.err = err; }
+
+    public static void main(String[] args) {
+        System.exit(run(args, System.err));
+    }
+
+    /** Runs the command line; returns the exit status. */
+    static int run(String[] args, PrintStream err) {
+        CommandLine cl = new CommandLine(new Main(err));
+        cl.setErr(new java.io.PrintWriter(err, true));
+        cl.setExecutionExceptionHandler((e, cmd, parsed) -> {
+            err.println("rt: internal error: " + e + " (please report it, with the scene)");
+            if (System.getenv("RT_DEBUG") != null) e.printStackTrace(err);
+            return ExitCode.INTERNAL;
+        });
+        cl.setParameterExceptionHandler((e, a) -> {
+            err.println("rt: " + e.getMessage());
+            err.println("Try 'rt --help' for the options.");
+            return ExitCode.USAGE;
+        });
+        return cl.execute(args);
+    }
+
+    @Override
+    public Integer call() throws IOException {
+        if (threads < 1) return usage("--threads must be at least 1");
+        if (samples < 1) return usage("--spp must be at least 1");
+        if (output == null && Terminal.isTerminal(1)) {
+            err.println("rt: standard output is a terminal; not writing PNG bytes there.");
+            err.println("Redirect it, as in: rt < scene.rts > out.png   (or use -o out.png)");
+            return ExitCode.IO;
+        }
+        long start = System.nanoTime();
+        ReadResult read;
+        try (InputStream in = input()) {
+            read = SceneReader.read(in);
+        } catch (NoSuchFileException e) {
+            err.println("rt: cannot read " + e.getFile() + ": no such file");
+            return ExitCode.IO;
+        } catch (IOException e) {
+            err.println("rt: cannot read the input: " + e.getMessage());
+            return ExitCode.IO;
+        }
+        long readNanos = System.nanoTime() - start;
+        for (Diagnostic d : read.diagnostics()) err.println(d.format());
+        if (strict && !read.diagnostics().isEmpty()) {
+            err.println("rt: --strict: " + read.diagnostics().size() + " problem(s) in the input; no image written");
+            return ExitCode.INPUT_REJECTED;
+        }
+
+        RenderOptions options = new RenderOptions(size[0], size[1], samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads);
+        long compileStart = System.nanoTime();
+        Renderer renderer = new Renderer(read.scene(), options);
+        long renderStart = System.nanoTime();
+        Image image = renderer.render(read.scene().camera());
+        long renderNanos = System.nanoTime() - renderStart;
+
+        try (OutputStream out = output == null
+                ? new BufferedOutputStream(new FileOutputStream(FileDescriptor.out), 1 << 16)
+                : new BufferedOutputStream(Files.newOutputStream(output), 1 << 16)) {
+            PngWriter.write(image, out);
+        } catch (IOException e) {
+            err.println("rt: cannot write the image" + (output == null ? "" : " to " + output) + ": " + e.getMessage());
+            return ExitCode.IO;
+        }
+        if (stats) {
+            RayStats r = renderer.lastStats();
+            err.printf("rt: %d lines read in %.1f ms%n", read.lines(), readNanos / 1e6);
+            err.printf("rt: %d primitives, %d BVH nodes built in %.1f ms (scene set-up %.1f ms)%n",
+                    renderer.primitiveCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,
+                    (renderStart - compileStart) / 1e6);
+            err.printf("rt: rays: %d primary, %d shadow, %d reflection%n", r.primary(), r.shadow(), r.reflection());
+            err.printf("rt: render %.1f ms with %d threads, %.2f M rays/s%n", renderNanos / 1e6, threads,
+                    r.total() / (renderNanos / 1e3));
+        }
+        return ExitCode.OK;
+    }
+
+    private int usage(String message) {
+        err.println("rt: " + message);
+        return ExitCode.USAGE;
+    }
+
+    private InputStream input() throws IOException {
+        if (files.isEmpty()) {
+            if (Terminal.isTerminal(0)) err.println("rt: reading the scene from the terminal; end it with Ctrl-D");
+            return System.in;
+        }
+        List<InputStream> streams = new ArrayList<>();
+        for (Path f : files) {
+            streams.add(Files.newInputStream(f));
+        }
+        return new SequenceInputStream(Collections.enumeration(streams));
+    }
+
+    /** Parses {@code WxH}. */
+    static final class SizeConverter implements CommandLine.ITypeConverter<int[]> {
+        @Override
+        public int[] convert(String value) {
+            String[] parts = value.toLowerCase(java.util.Locale.ROOT).split("x");
+            try {
+                if (parts.length == 2) {
+                    int w = Integer.parseInt(parts[0].trim()), h = Integer.parseInt(parts[1].trim());
+                    if (w >= 1 && h >= 1 && (long) w * h <= 1L << 28) return new int[] {w, h};
+                }
+            } catch (NumberFormatException ignored) {
+                // reported below
+            }
+            throw new CommandLine.TypeConversionException("'" + value + "' is not an image size WxH"
+                    + " (for example 512x512; each at least 1, at most 2^28 pixels in all)");
+        }
+    }
+
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            String v = Main.class.getPackage().getImplementationVersion();
+            return new String[] {"rt " + (v == null ? "(development build)" : v)};
+        }
+    }
+}

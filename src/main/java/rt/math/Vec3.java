@@ -1,0 +1,27 @@
+package rt.math;
+
+/** An immutable 3-vector for the scene model and set-up code; hot loops use flat arrays instead. */
+public record Vec3(double x, double y, double z) {
+    public static final Vec3 ZERO = new Vec3(0, 0, 0);
+
+    public Vec3 plus(Vec3 o) { return new Vec3(x + o.x, y + o.y, z + o.z); }
+    public Vec3 minus(Vec3 o) { return new Vec3(x - o.x, y - o.y, z - o.z); }
+    public Vec3 times(double s) { return new Vec3(x * s, y * s, z * s); }
+    public double dot(Vec3 o) { return x * o.x + y * o.y + z * o.z; }
+
+    public Vec3 cross(Vec3 o) {
+        return new Vec3(y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x);
+    }
+
+    public double length() { return Math.sqrt(dot(this)); }
+
+    public boolean isZero() { return x == 0 && y == 0 && z == 0; }
+
+    /** This vector scaled to unit length; the zero vector stays zero. */
+    public Vec3 normalized() {
+        double len = length();
+        return len == 0 ? this : times(1 / len);
+    }
+
+    public double maxAbs() { return Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))); }
+}

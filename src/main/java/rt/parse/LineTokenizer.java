@@ -1,0 +1,204 @@
+package rt.parse;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+
+/**
+ * Splits a byte stream into lines and each line into fields, without a String per line:
+ * fields are (start, end) offsets into a reused buffer. Lines end at LF; a CR before it is
+ * dropped. Fields are separated by runs of spaces and tabs. Any byte is accepted, so binary
+ * garbage becomes fields that fail to parse rather than a decoding error.
+ */
+final class LineTokenizer {
+    private static final int MAX_FIELDS = 64;
+
+    private final InputStream in;
+    private final byte[] chunk = new byte[1 << 16];
+    private int chunkPos, chunkLen;
+    private boolean eof;
+
+    private byte[] line = new byte[256];
+    private int lineLen;
+    private final int[] starts = new int[MAX_FIELDS];
+    private final int[] ends = new int[MAX_FIELDS];
+    private int fieldCount;
+    private int extraFields; // fields beyond MAX_FIELDS: counted, not stored
+    private int lineNumber;
+
+    LineTokenizer(InputStream in) { this.in = in; }
+
+    /** Reads the next line; false at the end of the input. */
+    boolean next() throws IOException {
+        lineLen = 0;
+        boolean sawBytes = false;
+        while (true) {
+            if (chunkPos == chunkLen && !fill()) {
+                if (!sawBytes) return false; // the input ended with a line end, or is empty
+                break;                       // a last line without a line end
+            }
+            sawBytes = true;
+            int start = chunkPos, i = start;
+            while (i < chunkLen && chunk[i] != '\n') i++;
+            append(start, i);
+            chunkPos = i < chunkLen ? i + 1 : chunkLen;
+            if (i < chunkLen) break;
+        }
+        lineNumber++;
+        split();
+        return true;
+    }
+
+    private boolean fill() throws IOException {
+        if (eof) return false;
+        chunkLen = in.read(chunk, 0, chunk.length);
+        chunkPos = 0;
+        if (chunkLen <= 0) {
+            chunkLen = 0;
+            eof = true;
+            return false;
+        }
+        return true;
+    }
+
+    private void append(int from, int to) {
+        int n = to - from;
+        if (lineLen + n > line.length) {
+            byte[] bigger = new byte[Math.max(line.length * 2, lineLen + n)];
+            System.arraycopy(line, 0, bigger, 0, lineLen);
+            line = bigger;
+        }
+        System.arraycopy(chunk, from, line, lineLen, n);
+        lineLen += n;
+    }
+
+    private void split() {
+        if (lineLen > 0 && line[lineLen - 1] == '\r') lineLen--;
+        fieldCount = 0;
+        extraFields = 0;
+        int i = 0;
+        while (true) {
+            while (i < lineLen && (line[i] == ' ' || line[i] == '\t')) i++;
+            if (i >= lineLen) break;
+            int s = i;
+            while (i < lineLen && line[i] != ' ' && line[i] != '\t') i++;
+            if (fieldCount < MAX_FIELDS) {
+                starts[fieldCount] = s;
+                ends[fieldCount] = i;
+                fieldCount++;
+            } else {
+                extraFields++;
+            }
+        }
+    }
+
+    int lineNumber() { return lineNumber; }
+
+    /** Number of fields on the line, the type field included. */
+    int fieldCount() { return fieldCount + extraFields; }
+
+    /** Whether the line's text (after leading white space) starts with {@code ##}. */
+    boolean isComment() {
+        return fieldCount > 0 && ends[0] - starts[0] >= 2 && line[starts[0]] == '#' && line[starts[0] + 1] == '#';
+    }
+
+    /** Whether field f is exactly the two ASCII characters c0 c1. */
+    boolean fieldIs(int f, char c0, char c1) {
+        return ends[f] - starts[f] == 2 && line[starts[f]] == c0 && line[starts[f] + 1] == c1;
+    }
+
+    int fieldLength(int f) { return ends[f] - starts[f]; }
+
+    byte byteAt(int f, int k) { return line[starts[f] + k]; }
+
+    String field(int f) {
+        return new String(line, starts[f], ends[f] - starts[f], StandardCharsets.ISO_8859_1);
+    }
+
+    /** Field f made printable for a message: control and non-ASCII bytes as \xNN, long fields cut. */
+    String quoted(int f) {
+        StringBuilder sb = new StringBuilder("'");
+        int len = Math.min(ends[f] - starts[f], 40);
+        for (int k = 0; k < len; k++) {
+            int b = line[starts[f] + k] & 0xff;
+            if (b >= 0x20 && b < 0x7f) sb.append((char) b);
+            else sb.append(String.format("\\x%02X", b));
+        }
+        if (ends[f] - starts[f] > len) sb.append("...");
+        return sb.append('\'').toString();
+    }
+
+    /**
+     * Field f as a finite decimal number (optional sign, digits with an optional fraction,
+     * optional exponent), or NaN when it is not one. Hexadecimal, {@code NaN}, {@code Infinity},
+     * type suffixes and values that overflow are refused.
+     */
+    double number(int f) {
+        int i = starts[f], end = ends[f];
+        if (i == end) return Double.NaN;
+        boolean negative = false;
+        if (line[i] == '+' || line[i] == '-') {
+            negative = line[i] == '-';
+            i++;
+        }
+        long mantissa = 0;
+        int digits = 0, significant = 0, fraction = 0;
+        boolean seenDot = false, simple = true;
+        for (; i < end; i++) {
+            byte b = line[i];
+            if (b >= '0' && b <= '9') {
+                digits++;
+                if (seenDot) fraction++;
+                if (mantissa != 0 || b != '0') significant++;
+                if (significant <= 15) mantissa = mantissa * 10 + (b - '0');
+                else simple = false;
+            } else if (b == '.' && !seenDot) {
+                seenDot = true;
+            } else {
+                break;
+            }
+        }
+        if (digits == 0) return Double.NaN;
+        if (i < end) {
+            // only an exponent may follow
+            if (line[i] != 'e' && line[i] != 'E') return Double.NaN;
+            i++;
+            if (i < end && (line[i] == '+' || line[i] == '-')) i++;
+            int expDigits = 0;
+            for (; i < end; i++, expDigits++) if (line[i] < '0' || line[i] > '9') return Double.NaN;
+            if (expDigits == 0) return Double.NaN;
+            simple = false;
+        }
+        if (simple && fraction <= 22) {
+            // Clinger's fast path: both operands exact, so IEEE division rounds correctly.
+            double v = mantissa / POWERS_OF_TEN[fraction];
+            return negative ? -v : v;
+        }
+        double v = Double.parseDouble(field(f));
+        return Double.isFinite(v) ? v : Double.NaN;
+    }
+
+    private static final double[] POWERS_OF_TEN = new double[23];
+
+    static {
+        double p = 1;
+        for (int k = 0; k < POWERS_OF_TEN.length; k++, p *= 10) POWERS_OF_TEN[k] = p;
+    }
+
+    /**
+     * Field f as a non-negative integer (optional '+', digits), or −1 when it is not one.
+     * Values beyond {@link Long#MAX_VALUE} saturate there.
+     */
+    long nonNegativeInteger(int f) {
+        int i = starts[f], end = ends[f];
+        if (i < end && line[i] == '+') i++;
+        if (i == end) return -1;
+        long v = 0;
+        for (; i < end; i++) {
+            byte b = line[i];
+            if (b < '0' || b > '9') return -1;
+            v = v > (Long.MAX_VALUE - 9) / 10 ? Long.MAX_VALUE : v * 10 + (b - '0');
+        }
+        return v;
+    }
+}

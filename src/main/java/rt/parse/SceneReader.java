@@ -1,0 +1,442 @@
+package rt.parse;
+
+import java.io.ByteArrayInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Deque;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import rt.math.Affine;
+import rt.math.Vec3;
+import rt.scene.Material;
+import rt.scene.Plane;
+import rt.scene.Scene;
+import rt.scene.Settings;
+import rt.scene.Sphere;
+import rt.scene.Surface;
+import rt.scene.Triangle;
+import rt.scene.Vertices;
+
+/**
+ * Reads an RTS scene in one streaming pass (RTS-SPEC §1–§4). Every line is checked as it
+ * is read; references to vertices and models are resolved once the input has ended, by
+ * {@link SceneResolver}. Bad lines are reported and skipped: reading never throws on input.
+ */
+public final class SceneReader {
+    private final Diagnostics diagnostics = new Diagnostics();
+    private LineTokenizer in;
+
+    // vertices, six doubles each
+    private double[] vertexData = new double[6 * 64];
+    private int vertexCount;
+    /** Added to every vertex index written in the input after an {@code rv} line: n − i. */
+    private long indexShift;
+
+    private Material material = Material.DEFAULT;
+    private Settings settings = Settings.DEFAULT;
+    private Affine cmt = Affine.IDENTITY;
+    /** The CMT before each still-active tx/rx/hx, most recent first: {@code ux} pops it. */
+    private final Deque<Affine> undo = new ArrayDeque<>();
+
+    private final ModelDefinition topLevel = new ModelDefinition(null, 0);
+    private ModelDefinition open; // the model being defined, or null
+    private final Map<String, ModelDefinition> models = new HashMap<>();
+    private final List<ModelDefinition> allModels = new ArrayList<>();
+
+    private final List<SceneResolver.LightRef> lights = new ArrayList<>();
+    private final List<SceneResolver.CameraRef> cameras = new ArrayList<>();
+
+    private SceneReader() {}
+
+    /** Reads a whole input stream. I/O failures are the only exceptions. */
+    public static ReadResult read(InputStream input) throws IOException {
+        return new SceneReader().run(input);
+    }
+
+    /** Reads scene text (tests, tools). */
+    public static ReadResult read(String text) {
+        try {
+            return read(new ByteArrayInputStream(text.getBytes(StandardCharsets.UTF_8)));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    private ReadResult run(InputStream input) throws IOException {
+        in = new LineTokenizer(input);
+        while (in.next()) {
+            if (in.fieldCount() == 0 || in.isComment()) continue;
+            readLine();
+        }
+        int lastLine = in.lineNumber();
+        if (open != null) {
+            diagnostics.error(open.line, "model '" + open.name + "' is not closed by 'eo' before the end of the input;"
+                    + " it is closed there, visible");
+            closeModel(false);
+        }
+        Scene scene = new SceneResolver(diagnostics, new Vertices(vertexData, vertexCount), topLevel, allModels,
+                models, lights, cameras, settings).resolve();
+        return new ReadResult(scene, diagnostics.sorted(), lastLine);
+    }
+
+    private void readLine() {
+        int line = in.lineNumber();
+        if (in.fieldLength(0) != 2) {
+            unknown(line);
+            return;
+        }
+        char a = (char) (in.byteAt(0, 0) & 0xff), b = (char) (in.byteAt(0, 1) & 0xff);
+        switch ("" + a + b) {
+            case "vv" -> vertex(line);
+            case "am" -> colourLine(line, "am", 0);
+            case "dm" -> colourLine(line, "dm", 1);
+            case "sm" -> specular(line);
+            case "ts" -> triangle(line);
+            case "ss" -> sphere(line);
+            case "ps" -> plane(line);
+            case "se" -> settings(line);
+            case "pl" -> light(line, false);
+            case "dl" -> light(line, true);
+            case "cc" -> camera(line);
+            case "tx" -> translate(line);
+            case "rx" -> rotate(line);
+            case "hx" -> matrix(line);
+            case "ux" -> undoTransform(line);
+            case "ix" -> clearTransform(line);
+            case "so" -> startModel(line);
+            case "eo" -> endModel(line);
+            case "io" -> instance(line);
+            case "rv" -> rebase(line);
+            default -> unknown(line);
+        }
+    }
+
+    private void unknown(int line) {
+        diagnostics.warning(line, "unknown line type " + in.quoted(0) + "; line ignored");
+    }
+
+    // ---- field checks ---------------------------------------------------------------------
+
+    /** Checks the field count: too few → warning and false; extra → warning and true. */
+    private boolean arity(int line, String type, int wanted, String fields) {
+        int have = in.fieldCount() - 1;
+        if (have < wanted) {
+            diagnostics.warning(line, type + " needs " + wanted + " field" + (wanted == 1 ? "" : "s")
+                    + (fields.isEmpty() ? "" : " (" + fields + ")") + ", found " + have + "; line ignored");
+            return false;
+        }
+        if (have > wanted) {
+            diagnostics.warning(line, type + ": " + (have - wanted) + " extra field" + (have - wanted == 1 ? "" : "s")
+                    + " ignored");
+        }
+        return true;
+    }
+
+    /** Fields 1..count as numbers, or null (with a warning) if one is not a finite number. */
+    private double[] numbers(int line, String type, int count) {
+        double[] v = new double[count];
+        for (int f = 1; f <= count; f++) {
+            v[f - 1] = in.number(f);
+            if (Double.isNaN(v[f - 1])) {
+                diagnostics.warning(line, type + ": field " + f + " " + in.quoted(f)
+                        + " is not a finite decimal number; line ignored");
+                return null;
+            }
+        }
+        return v;
+    }
+
+    /**
+     * Field f as a vertex index written in the input, shifted by the current {@code rv}:
+     * the stored index, or −1 (with a message) if it is malformed or shifts below zero.
+     */
+    private long vertexIndex(int line, String type, int f) {
+        long written = in.nonNegativeInteger(f);
+        if (written < 0) {
+            diagnostics.warning(line, type + ": field " + f + " " + in.quoted(f)
+                    + " is not a non-negative integer vertex index; line ignored");
+            return -1;
+        }
+        long stored = written + indexShift;
+        if (indexShift > 0 && stored < written) stored = Long.MAX_VALUE; // overflow: certainly out of range
+        if (stored < 0) {
+            diagnostics.error(line, type + ": vertex index " + written + " is " + stored
+                    + " after the rv rebase, below 0; line ignored");
+            return -1;
+        }
+        return stored;
+    }
+
+    private double clampUnit(int line, String type, String what, double v) {
+        if (v >= 0 && v <= 1) return v;
+        double c = Math.max(0, Math.min(1, v));
+        diagnostics.warning(line, type + ": " + what + " " + fmt(v) + " is outside [0, 1]; clamped to " + fmt(c));
+        return c;
+    }
+
+    static String fmt(double v) {
+        if (v == Math.rint(v) && Math.abs(v) < 1e15) return Long.toString((long) v);
+        return Double.toString(v);
+    }
+
+    // ---- vertices and materials -------------------------------------------------------------
+
+    private void vertex(int line) {
+        if (!arity(line, "vv", 6, "x y z dx dy dz")) return;
+        double[] v = numbers(line, "vv", 6);
+        if (v == null) return; // ignored: later vertices keep their input order
+        if (vertexData.length < 6 * (vertexCount + 1)) vertexData = Arrays.copyOf(vertexData, vertexData.length * 2);
+        System.arraycopy(v, 0, vertexData, 6 * vertexCount, 6);
+        vertexCount++;
+    }
+
+    private Vec3 colour(int line, String type, double[] v) {
+        return new Vec3(clampUnit(line, type, "red", v[0]), clampUnit(line, type, "green", v[1]),
+                clampUnit(line, type, "blue", v[2]));
+    }
+
+    private void colourLine(int line, String type, int which) {
+        if (!arity(line, type, 3, "r g b")) return;
+        double[] v = numbers(line, type, 3);
+        if (v == null) return;
+        Vec3 c = colour(line, type, v);
+        material = which == 0 ? material.withAmbient(c) : material.withDiffuse(c);
+    }
+
+    private void specular(int line) {
+        if (!arity(line, "sm", 4, "r g b p")) return;
+        double[] v = numbers(line, "sm", 4);
+        if (v == null) return;
+        double p = v[3];
+        if (!(p >= 1 && p <= 128)) {
+            double c = Math.max(1, Math.min(128, p));
+            diagnostics.warning(line, "sm: exponent " + fmt(p) + " is outside [1, 128]; clamped to " + fmt(c));
+            p = c;
+        }
+        material = material.withSpecular(colour(line, "sm", v), p);
+    }
+
+    // ---- surfaces -------------------------------------------------------------------------
+
+    private void addSurface(Surface s) {
+        (open != null ? open : topLevel).surfaces.add(s);
+    }
+
+    private void triangle(int line) {
+        if (!arity(line, "ts", 3, "i j k")) return;
+        long i = vertexIndex(line, "ts", 1);
+        if (i < 0) return;
+        long j = vertexIndex(line, "ts", 2);
+        if (j < 0) return;
+        long k = vertexIndex(line, "ts", 3);
+        if (k < 0) return;
+        addSurface(new Triangle(clampIndex(i), clampIndex(j), clampIndex(k), cmt, material, line));
+    }
+
+    private void sphere(int line) {
+        if (!arity(line, "ss", 1, "i")) return;
+        long i = vertexIndex(line, "ss", 1);
+        if (i >= 0) addSurface(new Sphere(clampIndex(i), cmt, material, line));
+    }
+
+    private void plane(int line) {
+        if (!arity(line, "ps", 1, "i")) return;
+        long i = vertexIndex(line, "ps", 1);
+        if (i >= 0) addSurface(new Plane(clampIndex(i), cmt, material, line));
+    }
+
+    /** An index too large for an int is certainly out of range; keep it so at resolution. */
+    private static int clampIndex(long i) { return (int) Math.min(i, Integer.MAX_VALUE); }
+
+    // ---- settings, lights, camera -----------------------------------------------------------
+
+    private void settings(int line) {
+        if (!arity(line, "se", 5, "d s a m I")) return;
+        Boolean d = flag(line, "se", 1, 'd'), s = flag(line, "se", 2, 's'), a = flag(line, "se", 3, 'a');
+        if (d == null || s == null || a == null) return;
+        long m = in.nonNegativeInteger(4);
+        if (m < 0) {
+            diagnostics.warning(line, "se: mirror depth " + in.quoted(4) + " is not a non-negative integer; line ignored");
+            return;
+        }
+        double intensity = in.number(5);
+        if (Double.isNaN(intensity)) {
+            diagnostics.warning(line, "se: ambient intensity " + in.quoted(5) + " is not a finite decimal number;"
+                    + " line ignored");
+            return;
+        }
+        settings = new Settings(d, s, a, m, clampUnit(line, "se", "ambient intensity", intensity));
+    }
+
+    /** A one-character flag: 'x'/'X' is off, anything else on; null (warned) if not one character. */
+    private Boolean flag(int line, String type, int f, char letter) {
+        if (in.fieldLength(f) != 1) {
+            diagnostics.warning(line, type + ": flag " + in.quoted(f) + " should be '" + letter + "' or 'x';"
+                    + " line ignored");
+            return null;
+        }
+        char c = (char) (in.byteAt(f, 0) & 0xff);
+        if (c == 'x' || c == 'X') return false;
+        if (c != letter) {
+            diagnostics.warning(line, type + ": flag " + in.quoted(f) + " is neither '" + letter + "' nor 'x';"
+                    + " taken as on");
+        }
+        return true;
+    }
+
+    private void light(int line, boolean directional) {
+        String type = directional ? "dl" : "pl";
+        if (!arity(line, type, 2, "i I")) return;
+        long i = vertexIndex(line, type, 1);
+        if (i < 0) return;
+        double intensity = in.number(2);
+        if (Double.isNaN(intensity)) {
+            diagnostics.warning(line, type + ": intensity " + in.quoted(2) + " is not a finite decimal number;"
+                    + " line ignored");
+            return;
+        }
+        intensity = clampUnit(line, type, "intensity", intensity);
+        lights.add(new SceneResolver.LightRef(clampIndex(i), intensity, directional, line));
+    }
+
+    private void camera(int line) {
+        if (!arity(line, "cc", 1, "i")) return;
+        long i = vertexIndex(line, "cc", 1);
+        if (i >= 0) cameras.add(new SceneResolver.CameraRef(clampIndex(i), line));
+    }
+
+    // ---- transforms -----------------------------------------------------------------------
+
+    private void multiply(Affine t) {
+        undo.push(cmt);
+        cmt = cmt.times(t);
+    }
+
+    private void translate(int line) {
+        if (!arity(line, "tx", 3, "x y z")) return;
+        double[] v = numbers(line, "tx", 3);
+        if (v != null) multiply(Affine.translation(v[0], v[1], v[2]));
+    }
+
+    private void rotate(int line) {
+        if (!arity(line, "rx", 3, "rx ry rz")) return;
+        double[] v = numbers(line, "rx", 3);
+        if (v != null) multiply(Affine.eulerRotation(v[0], v[1], v[2]));
+    }
+
+    private void matrix(int line) {
+        if (!arity(line, "hx", 12, "rows 1-3 of a 4x4 matrix")) return;
+        double[] v = numbers(line, "hx", 12);
+        if (v != null) multiply(Affine.of(v));
+    }
+
+    private void undoTransform(int line) {
+        arity(line, "ux", 0, "");
+        // C·T⁻¹ is exactly the CMT before T was multiplied on; restoring it also works for a
+        // singular T, which has no inverse.
+        if (!undo.isEmpty()) cmt = undo.pop();
+    }
+
+    private void clearTransform(int line) {
+        arity(line, "ix", 0, "");
+        cmt = Affine.IDENTITY;
+        undo.clear();
+    }
+
+    // ---- models ---------------------------------------------------------------------------
+
+    private boolean validName(int f) {
+        int len = in.fieldLength(f);
+        for (int k = 0; k < len; k++) {
+            int c = in.byteAt(f, k) & 0xff;
+            boolean letter = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+            boolean later = letter || (c >= '0' && c <= '9') || c == '-';
+            if (k == 0 ? !letter : !later) return false;
+        }
+        return len > 0;
+    }
+
+    private String name(int line, String type) {
+        if (!arity(line, type, 1, "name")) return null;
+        if (!validName(1)) {
+            diagnostics.warning(line, type + ": " + in.quoted(1) + " is not a model name (a letter or _, then"
+                    + " letters, digits, _ or -); line ignored");
+            return null;
+        }
+        return in.field(1);
+    }
+
+    private void startModel(int line) {
+        if (open != null) {
+            // checked before the name so a nested 'so' is always reported as what it is
+            diagnostics.error(line, "so: model '" + open.name + "' (line " + open.line + ") is still open;"
+                    + " models cannot be nested, line ignored");
+            return;
+        }
+        String name = name(line, "so");
+        if (name == null) return;
+        open = new ModelDefinition(name, line);
+        ModelDefinition earlier = models.putIfAbsent(name, open);
+        if (earlier != null) {
+            diagnostics.error(line, "so: model '" + name + "' is already defined at line " + earlier.line
+                    + "; this definition cannot be instanced by name");
+        }
+        allModels.add(open);
+    }
+
+    private void endModel(int line) {
+        if (open == null) {
+            diagnostics.error(line, "eo without a matching so; line ignored");
+            return;
+        }
+        boolean hidden = false;
+        if (in.fieldCount() > 2) diagnostics.warning(line, "eo: " + (in.fieldCount() - 2) + " extra field(s) ignored");
+        if (in.fieldCount() >= 2) {
+            Boolean h = flag(line, "eo", 1, 'h');
+            hidden = h == null || h; // a malformed flag: hide, as the author wrote something there
+        }
+        closeModel(hidden);
+    }
+
+    private void closeModel(boolean hidden) {
+        open.hidden = hidden;
+        if (!hidden) topLevel.instances.add(new SceneResolver.InstanceRef(null, open, Affine.IDENTITY, open.line));
+        open = null;
+    }
+
+    private void instance(int line) {
+        String name = name(line, "io");
+        if (name == null) return;
+        (open != null ? open : topLevel).instances.add(new SceneResolver.InstanceRef(name, null, cmt, line));
+    }
+
+    private void rebase(int line) {
+        if (!arity(line, "rv", 1, "i")) return;
+        long i = in.nonNegativeInteger(1);
+        if (i < 0) {
+            diagnostics.warning(line, "rv: " + in.quoted(1) + " is not a non-negative integer; line ignored");
+            return;
+        }
+        indexShift = vertexCount - i;
+    }
+
+    /** A model (or the top level) as read: surfaces with raw indices, instances by name. */
+    static final class ModelDefinition {
+        final String name;
+        final int line;
+        boolean hidden;
+        final List<Surface> surfaces = new ArrayList<>();
+        final List<SceneResolver.InstanceRef> instances = new ArrayList<>();
+
+        ModelDefinition(String name, int line) {
+            this.name = name;
+            this.line = line;
+        }
+    }
+}

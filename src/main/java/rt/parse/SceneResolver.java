@@ -1,0 +1,175 @@
+package rt.parse;
+
+import java.util.ArrayList;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Map;
+import rt.math.Affine;
+import rt.math.Vec3;
+import rt.parse.SceneReader.ModelDefinition;
+import rt.scene.Camera;
+import rt.scene.Group;
+import rt.scene.Instance;
+import rt.scene.Light;
+import rt.scene.Plane;
+import rt.scene.Scene;
+import rt.scene.Settings;
+import rt.scene.Sphere;
+import rt.scene.Surface;
+import rt.scene.Triangle;
+import rt.scene.Vertices;
+
+/**
+ * The second half of reading, after the last line: resolves vertex indices (which may point
+ * forward), model names (which may be instanced before they are defined) and the camera,
+ * leaving out — with a message at the line that caused it — whatever cannot be rendered.
+ */
+final class SceneResolver {
+    record LightRef(int vertex, double intensity, boolean directional, int line) {}
+
+    record CameraRef(int vertex, int line) {}
+
+    /** An {@code io} by name, or the one copy a visible model places of itself (by definition). */
+    record InstanceRef(String name, ModelDefinition definition, Affine transform, int line) {}
+
+    private final Diagnostics diagnostics;
+    private final Vertices vertices;
+    private final ModelDefinition topLevel;
+    private final List<ModelDefinition> allModels;
+    private final Map<String, ModelDefinition> models;
+    private final List<LightRef> lightRefs;
+    private final List<CameraRef> cameraRefs;
+    private final Settings settings;
+
+    private final Map<ModelDefinition, Group> built = new IdentityHashMap<>();
+    private final Map<ModelDefinition, Boolean> building = new IdentityHashMap<>();
+
+    SceneResolver(Diagnostics diagnostics, Vertices vertices, ModelDefinition topLevel, List<ModelDefinition> allModels,
+            Map<String, ModelDefinition> models, List<LightRef> lights, List<CameraRef> cameras, Settings settings) {
+        this.diagnostics = diagnostics;
+        this.vertices = vertices;
+        this.topLevel = topLevel;
+        this.allModels = allModels;
+        this.models = models;
+        this.lightRefs = lights;
+        this.cameraRefs = cameras;
+        this.settings = settings;
+    }
+
+    Scene resolve() {
+        Group root = group(topLevel);
+        // Models never placed still get their lines checked, so every bad line is reported.
+        for (ModelDefinition m : allModels) group(m);
+        return new Scene(vertices, root, lights(), camera(), settings);
+    }
+
+    private Group group(ModelDefinition def) {
+        Group done = built.get(def);
+        if (done != null) return done;
+        building.put(def, true);
+        List<Surface> surfaces = new ArrayList<>(def.surfaces.size());
+        for (Surface s : def.surfaces) if (valid(s)) surfaces.add(s);
+        List<Instance> instances = new ArrayList<>();
+        for (InstanceRef ref : def.instances) {
+            ModelDefinition target = ref.definition() != null ? ref.definition() : models.get(ref.name());
+            String name = target != null ? target.name : ref.name();
+            if (target == null) {
+                diagnostics.error(ref.line(), "io: no model named '" + ref.name() + "' is defined; line ignored");
+            } else if (building.containsKey(target)) {
+                diagnostics.error(ref.line(), "io: instancing '" + name + "' here makes a cycle (model '" + name
+                        + "' would contain itself); line ignored");
+            } else if (ref.transform().isSingular()) {
+                diagnostics.warning(ref.line(), "io: the transform of this instance of '" + name
+                        + "' is singular (it flattens space); instance left out");
+                group(target); // still check its lines
+            } else {
+                instances.add(new Instance(name, group(target), ref.transform(), ref.line()));
+            }
+        }
+        building.remove(def);
+        Group g = new Group(surfaces, instances);
+        built.put(def, g);
+        return g;
+    }
+
+    private boolean indexOk(int index, int line, String type) {
+        if (index < vertices.count()) return true;
+        diagnostics.error(line, type + ": vertex index " + index + " does not exist (the input has "
+                + vertices.count() + " vertices, 0.." + (vertices.count() - 1) + "); left out");
+        return false;
+    }
+
+    private boolean valid(Surface s) {
+        if (s instanceof Sphere sp) {
+            if (!indexOk(sp.vertex(), sp.line(), "ss")) return false;
+            if (vertices.direction(sp.vertex()).isZero()) {
+                diagnostics.warning(sp.line(), "ss: sphere of radius 0 (vertex " + sp.vertex()
+                        + " has a zero direction); left out");
+                return false;
+            }
+        } else if (s instanceof Plane pl) {
+            if (!indexOk(pl.vertex(), pl.line(), "ps")) return false;
+            if (vertices.direction(pl.vertex()).isZero()) {
+                diagnostics.warning(pl.line(), "ps: plane normal is zero (vertex " + pl.vertex() + "); left out");
+                return false;
+            }
+        } else if (s instanceof Triangle t) {
+            boolean ok = indexOk(t.a(), t.line(), "ts");
+            ok &= indexOk(t.b(), t.line(), "ts");
+            ok &= indexOk(t.c(), t.line(), "ts");
+            if (!ok) return false;
+            Vec3 a = vertices.position(t.a());
+            Vec3 n = vertices.position(t.b()).minus(a).cross(vertices.position(t.c()).minus(a));
+            if (n.isZero()) {
+                diagnostics.warning(t.line(), "ts: triangle " + t.a() + " " + t.b() + " " + t.c()
+                        + " has zero area; left out");
+                return false;
+            }
+        }
+        if (s.transform().isSingular()) {
+            diagnostics.warning(s.line(), "the transform current at this line is singular (it flattens space);"
+                    + " surface left out");
+            return false;
+        }
+        return true;
+    }
+
+    private List<Light> lights() {
+        List<Light> out = new ArrayList<>();
+        for (LightRef ref : lightRefs) {
+            String type = ref.directional() ? "dl" : "pl";
+            if (!indexOk(ref.vertex(), ref.line(), type)) continue;
+            if (ref.directional()) {
+                Vec3 d = vertices.direction(ref.vertex());
+                if (d.isZero()) {
+                    diagnostics.warning(ref.line(), "dl: light direction is zero (vertex " + ref.vertex() + "); left out");
+                    continue;
+                }
+                out.add(new Light.Directional(d.normalized(), ref.intensity()));
+            } else {
+                out.add(new Light.Point(vertices.position(ref.vertex()), ref.intensity()));
+            }
+        }
+        return out;
+    }
+
+    private Camera camera() {
+        Camera camera = Camera.DEFAULT;
+        for (CameraRef ref : cameraRefs) {
+            if (!indexOk(ref.vertex(), ref.line(), "cc")) continue;
+            Vec3 d = vertices.direction(ref.vertex());
+            var c = Camera.looking(vertices.position(ref.vertex()), d);
+            if (c.isEmpty()) {
+                diagnostics.error(ref.line(), "cc: view direction " + vec(d) + (d.isZero() ? " is zero" : " is vertical")
+                        + ", so the camera's right axis d x (0,1,0) is undefined; line ignored");
+            } else {
+                camera = c.get();
+            }
+        }
+        return camera;
+    }
+
+    private static String vec(Vec3 v) {
+        return "(" + SceneReader.fmt(v.x()) + ", " + SceneReader.fmt(v.y()) + ", " + SceneReader.fmt(v.z()) + ")";
+    }
+}

@@ -1,0 +1,156 @@
+package rt.render;
+
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.BooleanSupplier;
+import java.util.function.IntConsumer;
+import rt.math.Vec3;
+import rt.scene.Camera;
+import rt.scene.Scene;
+
+/**
+ * Renders a scene: the image is cut into square tiles that worker threads take in turn; each
+ * pixel depends only on the scene and its own coordinates, so the bytes are the same for
+ * any number of threads.
+ *
+ * <p>Camera mapping (RTS-SPEC §2): image position (x, y) maps to the camera-frame point
+ * (x/W − ½, −(H/W)(y/H − ½), −√3/2); one sample per pixel uses the integer pixel position
+ * itself. With N samples they are stratified over the unit square centred there, each cell
+ * jittered by a hash of (x, y, sample), and averaged with a box filter.
+ */
+public final class Renderer {
+    /**
+     * Mirror recursion stops at min(m, this) bounces, and a branch earlier when the product
+     * of k_s along it falls below 1e-6 (so no input, m = 10⁹ between facing mirrors included,
+     * can make a render hang).
+     */
+    public static final long MAX_MIRROR_DEPTH = 64;
+    static final int TILE = 32;
+
+    private final SceneData data;
+    private final RenderOptions options;
+    private volatile RayStats lastStats = new RayStats(0, 0, 0);
+
+    public Renderer(Scene scene, RenderOptions options) {
+        this.data = new SceneData(scene, options.mode());
+        this.options = options;
+    }
+
+    public RenderOptions options() { return options; }
+    public int primitiveCount() { return data.geometry.boundedCount() + data.geometry.planeCount(); }
+    public int bvhNodeCount() { return data.bvh == null ? 0 : data.bvh.nodeCount(); }
+    public long bvhBuildNanos() { return data.bvhBuildNanos; }
+    /** The rays cast by the last completed render. */
+    public RayStats lastStats() { return lastStats; }
+
+    public Image render(Camera camera) { return render(camera, options.width(), options.height(), options.samples(), () -> false, t -> {}); }
+
+    /**
+     * Renders with the given camera and size; returns null if {@code cancelled} turned true
+     * first. {@code tileDone} is called (from worker threads) with the count of finished tiles.
+     */
+    public Image render(Camera camera, int width, int height, int samples, BooleanSupplier cancelled, IntConsumer tileDone) {
+        int[] rgb = new int[width * height];
+        int tilesX = (width + TILE - 1) / TILE, tilesY = (height + TILE - 1) / TILE, tiles = tilesX * tilesY;
+        AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
+        int threads = Math.max(1, Math.min(options.threads(), tiles));
+        Tracer[] tracers = new Tracer[threads];
+        Thread[] workers = new Thread[threads];
+        for (int w = 0; w < threads; w++) {
+            Tracer tracer = tracers[w] = new Tracer(data);
+            Runnable job = () -> {
+                PixelSampler sampler = new PixelSampler(camera, width, height, samples, tracer);
+                for (int tile; (tile = next.getAndIncrement()) < tiles && !cancelled.getAsBoolean(); ) {
+                    int x0 = (tile % tilesX) * TILE, y0 = (tile / tilesX) * TILE;
+                    for (int y = y0; y < Math.min(y0 + TILE, height); y++) {
+                        for (int x = x0; x < Math.min(x0 + TILE, width); x++) rgb[y * width + x] = sampler.pixel(x, y);
+                    }
+                    tileDone.accept(done.incrementAndGet());
+                }
+            };
+            if (threads == 1) {
+                job.run();
+            } else {
+                workers[w] = new Thread(job, "rt-render-" + w);
+                workers[w].start();
+            }
+        }
+        for (Thread t : workers) {
+            if (t == null) continue;
+            try {
+                t.join();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return null;
+            }
+        }
+        if (cancelled.getAsBoolean() && done.get() < tiles) return null;
+        RayStats stats = new RayStats(0, 0, 0);
+        for (Tracer t : tracers) stats = stats.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
+        lastStats = stats;
+        return new Image(width, height, rgb);
+    }
+
+    /** Casts the rays of one pixel and averages them. */
+    private static final class PixelSampler {
+        private final Tracer tracer;
+        private final int width, height, samples, cols, rows;
+        private final double ex, ey, ez, ux, uy, uz, vx, vy, vz, fx, fy, fz;
+        private final double[] colour = new double[3];
+
+        PixelSampler(Camera c, int width, int height, int samples, Tracer tracer) {
+            this.tracer = tracer;
+            this.width = width;
+            this.height = height;
+            this.samples = samples;
+            int cols = (int) Math.sqrt(samples);
+            while (samples % cols != 0) cols--; // the squarest grid of exactly N cells
+            this.cols = samples / cols;
+            this.rows = cols;
+            Vec3 e = c.eye(), u = c.u(), v = c.v(), w = c.w();
+            ex = e.x();
+            ey = e.y();
+            ez = e.z();
+            ux = u.x();
+            uy = u.y();
+            uz = u.z();
+            vx = v.x();
+            vy = v.y();
+            vz = v.z();
+            // the −√3/2 w part of every ray direction
+            fx = -Camera.FOCAL_DISTANCE * w.x();
+            fy = -Camera.FOCAL_DISTANCE * w.y();
+            fz = -Camera.FOCAL_DISTANCE * w.z();
+        }
+
+        int pixel(int x, int y) {
+            if (samples == 1) {
+                sample(x, y);
+                return (Image.level(colour[0]) << 16) | (Image.level(colour[1]) << 8) | Image.level(colour[2]);
+            }
+            double r = 0, g = 0, b = 0;
+            for (int k = 0; k < samples; k++) {
+                long h = mix(((long) y << 32) ^ ((long) x << 12) ^ k);
+                double jx = (h >>> 40) * 0x1p-24, jy = ((h >>> 16) & 0xFFFFFF) * 0x1p-24;
+                sample(x - 0.5 + (k % cols + jx) / cols, y - 0.5 + (k / cols + jy) / rows);
+                r += colour[0];
+                g += colour[1];
+                b += colour[2];
+            }
+            return (Image.level(r / samples) << 16) | (Image.level(g / samples) << 8) | Image.level(b / samples);
+        }
+
+        private void sample(double sx, double sy) {
+            double px = sx / width - 0.5;
+            double py = -((double) height / width) * (sy / height - 0.5);
+            tracer.tracePrimary(ex, ey, ez,
+                    px * ux + py * vx + fx, px * uy + py * vy + fy, px * uz + py * vz + fz, colour);
+        }
+
+        /** SplitMix64's finaliser: a well-mixed deterministic hash. */
+        private static long mix(long z) {
+            z = (z ^ (z >>> 30)) * 0xbf58476d1ce4e5b9L;
+            z = (z ^ (z >>> 27)) * 0x94d049bb133111ebL;
+            return z ^ (z >>> 31);
+        }
+    }
+}

@@ -1,0 +1,62 @@
+package rt.render;
+
+import java.util.List;
+import rt.accel.Bvh;
+import rt.accel.Intersector;
+import rt.accel.SceneGeometry;
+import rt.scene.Light;
+import rt.scene.Scene;
+import rt.scene.Settings;
+
+/**
+ * A scene compiled for rendering: world-space geometry, its acceleration structure, the lights
+ * as flat arrays (lights of intensity 0 dropped: they cannot light anything), and the
+ * settings as plain fields. Immutable and shared by all threads; independent of the camera,
+ * so moving the view re-uses it.
+ */
+final class SceneData {
+    final SceneGeometry geometry;
+    final Bvh bvh;
+    final boolean precise, diffuse, specular, shadows;
+    final double ambient;
+    final long maxDepth;
+    final int lightCount;
+    final boolean[] lightIsPoint;
+    /** Per light: the position of a point light, the unit direction towards a directional one. */
+    final double[] lightVector;
+    final double[] lightIntensity;
+    final long bvhBuildNanos;
+
+    SceneData(Scene scene, Mode mode) {
+        geometry = SceneGeometry.of(scene);
+        long start = System.nanoTime();
+        bvh = Intersector.accelerate(geometry);
+        bvhBuildNanos = System.nanoTime() - start;
+        Settings st = scene.settings();
+        precise = mode == Mode.PRECISE;
+        diffuse = st.diffuse();
+        specular = st.specular();
+        shadows = st.shadows();
+        ambient = st.ambient();
+        maxDepth = Math.min(st.mirrorDepth(), Renderer.MAX_MIRROR_DEPTH);
+        List<Light> lit = scene.lights().stream().filter(l -> l.intensity() > 0).toList();
+        lightCount = lit.size();
+        lightIsPoint = new boolean[lightCount];
+        lightVector = new double[3 * lightCount];
+        lightIntensity = new double[lightCount];
+        for (int i = 0; i < lightCount; i++) {
+            Light l = lit.get(i);
+            lightIntensity[i] = l.intensity();
+            if (l instanceof Light.Point p) {
+                lightIsPoint[i] = true;
+                lightVector[3 * i] = p.position().x();
+                lightVector[3 * i + 1] = p.position().y();
+                lightVector[3 * i + 2] = p.position().z();
+            } else if (l instanceof Light.Directional d) {
+                lightVector[3 * i] = -d.direction().x();
+                lightVector[3 * i + 1] = -d.direction().y();
+                lightVector[3 * i + 2] = -d.direction().z();
+            }
+        }
+    }
+}

@@ -1,0 +1,213 @@
+package rt.render;
+
+import rt.accel.Hit;
+import rt.accel.Intersector;
+import rt.accel.SceneGeometry;
+
+/**
+ * Whitted-style shading (RTS-SPEC §3) for one thread: finds the nearest hit of a ray and
+ * returns its colour, clamped to [0, 1] per channel, recursing for mirror reflection.
+ *
+ * <pre>
+ * colour = k_a·I + Σ_L [n·l > 0, unshadowed] (k_d·I_L·(n·l) + k_s·I_L·max(0, n·h)^p) + k_s·trace(r)
+ * </pre>
+ */
+final class Tracer {
+    /** A mirror branch whose weight (product of k_s so far) is below this cannot change a pixel. */
+    static final double NEGLIGIBLE_WEIGHT = 1e-6;
+    /** Shadow rays in reference mode ignore occluders this close (in segment parameter), as the course's solution did. */
+    static final double REFERENCE_SHADOW_EPSILON = 0.001;
+    /** Secondary rays leave the surface by this much times max(1, |x|∞) (RTS-SPEC §3, §5). */
+    static final double RELATIVE_OFFSET = 1e-9;
+
+    private final SceneData s;
+    private final Intersector isect;
+    private final Hit hit = new Hit();
+    long primaryRays, shadowRays, reflectionRays;
+
+    Tracer(SceneData s) {
+        this.s = s;
+        this.isect = new Intersector(s.geometry, s.bvh);
+    }
+
+    /** Colour of the ray o + t·d (t > 0) at recursion depth 0 into out[0..2]. */
+    void tracePrimary(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
+        primaryRays++;
+        trace(ox, oy, oz, dx, dy, dz, 0, 1, out);
+    }
+
+    private void trace(double ox, double oy, double oz, double dx, double dy, double dz,
+            long depth, double weight, double[] out) {
+        if (!isect.nearest(ox, oy, oz, dx, dy, dz, 0, Double.POSITIVE_INFINITY, hit)) {
+            out[0] = out[1] = out[2] = 0;
+            return;
+        }
+        final double t = hit.t;
+        final double x = ox + t * dx, y = oy + t * dy, z = oz + t * dz;
+
+        // geometric normal (gx, gy, gz) and shading normal (nx, ny, nz), both world space
+        double gx, gy, gz, nx, ny, nz;
+        int material;
+        final SceneGeometry g = s.geometry;
+        switch (hit.kind) {
+            case Hit.SPHERE -> {
+                // world normal = (world→unit linear part)ᵀ · (hit point in unit-sphere space)
+                double[] a = g.sphereToUnit;
+                int o = 12 * hit.index;
+                double qx = a[o] * x + a[o + 1] * y + a[o + 2] * z + a[o + 3];
+                double qy = a[o + 4] * x + a[o + 5] * y + a[o + 6] * z + a[o + 7];
+                double qz = a[o + 8] * x + a[o + 9] * y + a[o + 10] * z + a[o + 11];
+                gx = a[o] * qx + a[o + 4] * qy + a[o + 8] * qz;
+                gy = a[o + 1] * qx + a[o + 5] * qy + a[o + 9] * qz;
+                gz = a[o + 2] * qx + a[o + 6] * qy + a[o + 10] * qz;
+                double inv = 1 / Math.sqrt(gx * gx + gy * gy + gz * gz);
+                gx *= inv;
+                gy *= inv;
+                gz *= inv;
+                nx = gx;
+                ny = gy;
+                nz = gz;
+                material = g.sphereMaterial[hit.index];
+            }
+            case Hit.PLANE -> {
+                int o = 6 * hit.index;
+                gx = nx = g.planes[o + 3];
+                gy = ny = g.planes[o + 4];
+                gz = nz = g.planes[o + 5];
+                material = g.planeMaterial[hit.index];
+            }
+            default -> {
+                int i = hit.index;
+                gx = g.triangleFacet[3 * i];
+                gy = g.triangleFacet[3 * i + 1];
+                gz = g.triangleFacet[3 * i + 2];
+                double[] n = g.triangleNormals;
+                int o = 9 * i;
+                if (n[o] == 0 && n[o + 1] == 0 && n[o + 2] == 0) { // flat
+                    nx = gx;
+                    ny = gy;
+                    nz = gz;
+                } else { // curved: the linear blend of the unit corner normals
+                    nx = hit.wa * n[o] + hit.wb * n[o + 3] + hit.wc * n[o + 6];
+                    ny = hit.wa * n[o + 1] + hit.wb * n[o + 4] + hit.wc * n[o + 7];
+                    nz = hit.wa * n[o + 2] + hit.wb * n[o + 5] + hit.wc * n[o + 8];
+                    if (s.precise) { // classic Phong shading; reference mode keeps the blend's length
+                        double inv = 1 / Math.sqrt(nx * nx + ny * ny + nz * nz);
+                        nx *= inv;
+                        ny *= inv;
+                        nz *= inv;
+                    }
+                }
+                material = g.triangleMaterial[i];
+            }
+        }
+        // two-sided surfaces: both normals face the incoming ray
+        if (gx * dx + gy * dy + gz * dz > 0) {
+            gx = -gx;
+            gy = -gy;
+            gz = -gz;
+            nx = -nx;
+            ny = -ny;
+            nz = -nz;
+        }
+
+        final double[] m = g.materials;
+        final int mo = material * 10;
+        final double ambient = s.ambient;
+        double r = m[mo] * ambient, gr = m[mo + 1] * ambient, b = m[mo + 2] * ambient;
+        final double ksr = m[mo + 6], ksg = m[mo + 7], ksb = m[mo + 8];
+
+        if (s.lightCount > 0 && (s.diffuse || s.specular)) {
+            double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            double vx = -dx / dlen, vy = -dy / dlen, vz = -dz / dlen;
+            double offset = RELATIVE_OFFSET * Math.max(1, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))));
+            for (int L = 0; L < s.lightCount; L++) {
+                double lx, ly, lz, toLightX = 0, toLightY = 0, toLightZ = 0;
+                boolean point = s.lightIsPoint[L];
+                int lo = 3 * L;
+                if (point) {
+                    toLightX = s.lightVector[lo] - x;
+                    toLightY = s.lightVector[lo + 1] - y;
+                    toLightZ = s.lightVector[lo + 2] - z;
+                    double dist = Math.sqrt(toLightX * toLightX + toLightY * toLightY + toLightZ * toLightZ);
+                    if (dist == 0) continue; // a light exactly at the point lights no direction
+                    lx = toLightX / dist;
+                    ly = toLightY / dist;
+                    lz = toLightZ / dist;
+                } else {
+                    lx = s.lightVector[lo];
+                    ly = s.lightVector[lo + 1];
+                    lz = s.lightVector[lo + 2];
+                }
+                double nl = nx * lx + ny * ly + nz * lz;
+                if (!(nl > 0)) continue;
+                if (s.shadows && shadowed(x, y, z, gx, gy, gz, lx, ly, lz, toLightX, toLightY, toLightZ, point, offset)) {
+                    continue;
+                }
+                double intensity = s.lightIntensity[L];
+                if (s.diffuse) {
+                    double k = intensity * nl;
+                    r += m[mo + 3] * k;
+                    gr += m[mo + 4] * k;
+                    b += m[mo + 5] * k;
+                }
+                if (s.specular) {
+                    double hx = lx + vx, hy = ly + vy, hz = lz + vz;
+                    double hl = Math.sqrt(hx * hx + hy * hy + hz * hz);
+                    double nh = hl == 0 ? 0 : (nx * hx + ny * hy + nz * hz) / hl;
+                    if (nh > 0) {
+                        double k = intensity * Math.pow(nh, m[mo + 9]);
+                        r += ksr * k;
+                        gr += ksg * k;
+                        b += ksb * k;
+                    }
+                }
+            }
+        }
+
+        double ks = Math.max(ksr, Math.max(ksg, ksb));
+        if (depth < s.maxDepth && ks > 0 && weight * ks >= NEGLIGIBLE_WEIGHT) {
+            // r = d − 2(d·n)n with the unit shading normal and unit d
+            double nlen = Math.sqrt(nx * nx + ny * ny + nz * nz);
+            double ux = nx / nlen, uy = ny / nlen, uz = nz / nlen;
+            double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            double ddx = dx / dlen, ddy = dy / dlen, ddz = dz / dlen;
+            double dn = ddx * ux + ddy * uy + ddz * uz;
+            double rx = ddx - 2 * dn * ux, ry = ddy - 2 * dn * uy, rz = ddz - 2 * dn * uz;
+            double offset = RELATIVE_OFFSET * Math.max(1, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))));
+            // leave on the side the reflected ray goes to
+            double side = rx * gx + ry * gy + rz * gz >= 0 ? offset : -offset;
+            reflectionRays++;
+            trace(x + side * gx, y + side * gy, z + side * gz, rx, ry, rz, depth + 1, weight * ks, out);
+            r += ksr * out[0];
+            gr += ksg * out[1];
+            b += ksb * out[2];
+        }
+        out[0] = clamp(r);
+        out[1] = clamp(gr);
+        out[2] = clamp(b);
+    }
+
+    private boolean shadowed(double x, double y, double z, double gx, double gy, double gz,
+            double lx, double ly, double lz, double tlx, double tly, double tlz, boolean point, double offset) {
+        shadowRays++;
+        if (!s.precise) {
+            // the spec's reference rule: x + t(q − x), t in (0.001, 1); directional x + t·l, t > 0.001
+            return point
+                    ? isect.occluded(x, y, z, tlx, tly, tlz, REFERENCE_SHADOW_EPSILON, 1)
+                    : isect.occluded(x, y, z, lx, ly, lz, REFERENCE_SHADOW_EPSILON, Double.POSITIVE_INFINITY);
+        }
+        // precise: start beyond the hit point's rounding error, on the light's side of the surface
+        double side = gx * lx + gy * ly + gz * lz >= 0 ? offset : -offset;
+        double sx = x + side * gx, sy = y + side * gy, sz = z + side * gz;
+        if (point) {
+            double qx = x + tlx, qy = y + tly, qz = z + tlz;
+            return isect.occluded(sx, sy, sz, qx - sx, qy - sy, qz - sz, 0, 1 - 1e-9);
+        }
+        return isect.occluded(sx, sy, sz, lx, ly, lz, 0, Double.POSITIVE_INFINITY);
+    }
+
+    private static double clamp(double c) {
+        return c > 1 ? 1 : c > 0 ? c : 0; // NaN → 0
+    }
+}
