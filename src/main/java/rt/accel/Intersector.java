@@ -204,7 +204,7 @@ public final class Intersector {
      * f the origin there and u the unit direction, the roots of s² + 2(f·u)s + (f·f − 1) = 0
      * are found without cancellation (Haines et al., Ray Tracing Gems ch. 7): the
      * discriminant as 1 − ‖f − (f·u)u‖², the far root by the sign-matched sum, the near root
-     * as c/q. Returns t, or +∞ if no root lies in (tMin, tMax).
+     * as c/q, and a discriminant within rounding of 0 taken as a tangent hit. Returns t, or +∞ if no root lies in (tMin, tMax).
      */
     double sphere(int i, double tMin, double tMax) {
         final double[] a = g.sphereToUnit;
@@ -220,9 +220,15 @@ public final class Intersector {
         double b = fx * ux + fy * uy + fz * uz;
         double px = fx - b * ux, py = fy - b * uy, pz = fz - b * uz;
         double disc = 1 - (px * px + py * py + pz * pz);
-        if (!(disc >= 0)) return Double.POSITIVE_INFINITY;
+        double ff = fx * fx + fy * fy + fz * fz;
+        if (!(disc >= 0)) {
+            // A tangent ray (discriminant exactly 0, which counts as a hit) computes as a few
+            // ulps either side of 0: the error of ‖f − (f·u)u‖² is about 2ε‖f‖.
+            if (!(disc >= -0x1p-50 * (1 + Math.sqrt(ff)))) return Double.POSITIVE_INFINITY;
+            disc = 0;
+        }
         double q = -(b + Math.copySign(Math.sqrt(disc), b));
-        double c = fx * fx + fy * fy + fz * fz - 1;
+        double c = ff - 1;
         double s0 = q, s1 = q != 0 ? c / q : 0;
         if (s0 > s1) { double s = s0; s0 = s1; s1 = s; }
         double t0 = s0 / len, t1 = s1 / len;
