@@ -1,5 +1,8 @@
 package rt.cli;
 
+import java.awt.AWTError;
+import java.awt.GraphicsEnvironment;
+import java.awt.HeadlessException;
 import java.io.BufferedOutputStream;
 import java.io.FileDescriptor;
 import java.io.FileOutputStream;
@@ -28,14 +31,15 @@ import rt.render.Mode;
 import rt.render.RayStats;
 import rt.render.RenderOptions;
 import rt.render.Renderer;
+import rt.window.ViewWindow;
 
 /** {@code java -jar rt.jar [options] [FILE...] < scene.rts > out.png} */
 @Command(name = "rt", mixinStandardHelpOptions = true, versionProvider = Main.Version.class, sortOptions = false,
         description = {
             "Renders an RTS scene (read from standard input, or from the FILEs concatenated in order)",
-            "and writes a PNG image to standard output or to the --output file.", ""},
+            "and writes a PNG image to standard output or to the --output file (or, with --window, shows it).", ""},
         footer = {"", "Exit status: 0 image written; 1 --strict and the input had problems; 2 bad command line;",
-            "3 input unreadable, output unwritable or a terminal; 4 internal error.",
+            "3 input unreadable, output unwritable or a terminal, or no display for --window; 4 internal error.",
             "Messages about the input go to standard error as rts:LINE: warning|error: text."})
 public final class Main implements Callable<Integer> {
     @Parameters(arity = "0..*", paramLabel = "FILE", description = "scene files, read in order as one input (default: standard input)")
@@ -58,6 +62,9 @@ public final class Main implements Callable<Integer> {
 
     @Option(names = "--strict", description = "any warning or error in the input: exit 1 without writing an image")
     private boolean strict;
+
+    @Option(names = "--window", description = "show the scene in a window instead of writing a PNG: arrow keys turn, W/S/A/D move, R resets, Ctrl+S saves the view (docs/window.md)")
+    private boolean window;
 
     @Option(names = "--stats", description = "print scene, acceleration and ray statistics to standard error")
     private boolean stats;
@@ -91,7 +98,8 @@ public final class Main implements Callable<Integer> {
     public Integer call() throws IOException {
         if (threads < 1) return usage("--threads must be at least 1");
         if (samples < 1) return usage("--spp must be at least 1");
-        if (output == null && Terminal.isTerminal(1)) {
+        if (window && output != null) return usage("--window shows the image in a window; it cannot be used with -o");
+        if (!window && output == null && Terminal.isTerminal(1)) {
             err.println("rt: standard output is a terminal; not writing PNG bytes there.");
             err.println("Redirect it, as in: rt < scene.rts > out.png   (or use -o out.png)");
             return ExitCode.IO;
@@ -115,6 +123,7 @@ public final class Main implements Callable<Integer> {
         }
 
         RenderOptions options = new RenderOptions(size[0], size[1], samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads);
+        if (window) return showWindow(read.scene(), options);
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         long renderStart = System.nanoTime();
@@ -140,6 +149,23 @@ public final class Main implements Callable<Integer> {
                     r.total() / (renderNanos / 1e3));
         }
         return ExitCode.OK;
+    }
+
+    private int showWindow(rt.scene.Scene scene, RenderOptions options) {
+        if (GraphicsEnvironment.isHeadless()) return noDisplay("no display (is DISPLAY set?)");
+        try {
+            ViewWindow.showAndWait(scene, options, Path.of("").toAbsolutePath(), System.out, err);
+        } catch (HeadlessException | AWTError e) {
+            return noDisplay(e.getMessage());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        return ExitCode.OK;
+    }
+
+    private int noDisplay(String why) {
+        err.println("rt: --window cannot open a window: " + why);
+        return ExitCode.IO;
     }
 
     private int usage(String message) {
