@@ -51,10 +51,8 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
-        <configuration>
-          <!-- the golden and conformance tests run the real renderer headless -->
-          <argLine>-Djava.awt.headless=true</argLine>
-        </configuration>
+        <!-- no forced java.awt.headless: the window test needs the display when there is one
+             (DISPLAY set, e.g. Xvfb); without DISPLAY the JVM is headless by itself and it is skipped -->
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
