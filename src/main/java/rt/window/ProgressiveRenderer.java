@@ -50,11 +50,11 @@ public final class ProgressiveRenderer implements AutoCloseable {
     }
 
     /**
-     * 1/8 and 1/2 size at one sample, full size at one, then 4, 16, … samples up to
+     * 1/8 and 1/4 size at one sample (the 1/4 stage costs 1/16 of a full one, so it hardly delays it), full size at one, then 4, 16, … samples up to
      * max(16, {@code maxSamples}).
      */
     public static List<Stage> defaultStages(int maxSamples) {
-        List<Stage> s = new ArrayList<>(List.of(new Stage(8, 1), new Stage(2, 1), new Stage(1, 1)));
+        List<Stage> s = new ArrayList<>(List.of(new Stage(8, 1), new Stage(4, 1), new Stage(1, 1)));
         int top = Math.max(16, maxSamples);
         for (int n = 4; n < top; n *= 4) s.add(new Stage(1, n));
         s.add(new Stage(1, top));

@@ -149,9 +149,10 @@ public final class ViewWindow {
         Frame f = panel.frame();
         boolean current = f != null && f.camera().equals(requested) && f.width() == requestedWidth && f.height() == requestedHeight;
         String state = f == null || !current ? "rendering" : f.stage().label() + (f.last() ? " (done)" : "");
-        window.setTitle(String.format(Locale.ROOT, "rt — %s — %d×%d — last full frame %s — step %s%s",
-                state, requestedWidth, requestedHeight, lastFullMillis < 0 ? "–" : lastFullMillis + " ms",
-                ViewExport.number(nav.step()), note));
+        // ASCII separators: simple window managers' title fonts lack the dashes
+        window.setTitle(String.format(Locale.ROOT, "rt | %s | %dx%d | last full frame %s | step %.3g%s",
+                state, requestedWidth, requestedHeight, lastFullMillis < 0 ? "-" : lastFullMillis + " ms",
+                nav.step(), note));
     }
 
     /** Ctrl+S: writes what is shown as rt-view-N.png and prints the scene lines for this view. */
@@ -164,7 +165,7 @@ public final class ViewWindow {
             ViewExport.writePng(image, file);
         } catch (IOException e) {
             err.println("rt: cannot write " + file + ": " + e.getMessage());
-            note = " — save failed";
+            note = " | save failed";
             updateTitle();
             return;
         }
@@ -172,7 +173,7 @@ public final class ViewWindow {
                 + f.stage().label() + "); to render this view, append to the scene the lines on standard output");
         out.print("## view of " + file.getFileName() + "\n" + ViewExport.sceneLines(f.camera()));
         out.flush();
-        note = " — saved " + file.getFileName();
+        note = " | saved " + file.getFileName();
         updateTitle();
     }
 }

@@ -27,11 +27,11 @@ class ProgressiveRendererTest {
     @Test
     void defaultStagesGoCoarseToFullThenUpInSamples() {
         assertThat(ProgressiveRenderer.defaultStages(1)).containsExactly(
-                new Stage(8, 1), new Stage(2, 1), new Stage(1, 1), new Stage(1, 4), new Stage(1, 16));
+                new Stage(8, 1), new Stage(4, 1), new Stage(1, 1), new Stage(1, 4), new Stage(1, 16));
         assertThat(ProgressiveRenderer.defaultStages(20)).endsWith(new Stage(1, 16), new Stage(1, 20));
         assertThat(ProgressiveRenderer.defaultStages(64)).endsWith(new Stage(1, 4), new Stage(1, 16), new Stage(1, 64));
         assertThat(ProgressiveRenderer.defaultStages(1).stream().map(Stage::label))
-                .containsExactly("coarse", "1/2", "full", "4 spp", "16 spp");
+                .containsExactly("coarse", "1/4", "full", "4 spp", "16 spp");
     }
 
     @Test
@@ -42,9 +42,9 @@ class ProgressiveRendererTest {
         try (ProgressiveRenderer p = new ProgressiveRenderer(renderer, ProgressiveRenderer.defaultStages(1), frames::add)) {
             p.request(scene.camera(), 60, 45);
             List<Frame> got = take(frames, 5);
-            assertThat(got).extracting(f -> f.stage().label()).containsExactly("coarse", "1/2", "full", "4 spp", "16 spp");
+            assertThat(got).extracting(f -> f.stage().label()).containsExactly("coarse", "1/4", "full", "4 spp", "16 spp");
             assertThat(got).extracting(f -> f.image().width() + "x" + f.image().height())
-                    .containsExactly("8x6", "30x23", "60x45", "60x45", "60x45");
+                    .containsExactly("8x6", "15x12", "60x45", "60x45", "60x45");
             assertThat(got).extracting(Frame::last).containsExactly(false, false, false, false, true);
             assertThat(got).allMatch(f -> f.width() == 60 && f.height() == 45 && p.isCurrent(f));
             Image direct = renderer.render(scene.camera(), 60, 45, 1, () -> false, t -> {});

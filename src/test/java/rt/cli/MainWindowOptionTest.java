@@ -1,0 +1,41 @@
+package rt.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.awt.GraphicsEnvironment;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class MainWindowOptionTest {
+    @TempDir Path dir;
+    private final ByteArrayOutputStream err = new ByteArrayOutputStream();
+
+    private int run(String... args) {
+        return Main.run(args, new PrintStream(err, true, StandardCharsets.UTF_8));
+    }
+
+    private Path scene() throws IOException {
+        return Files.writeString(dir.resolve("s.rts"), "vv 0 0 -5 1 0 0\nss 0\n");
+    }
+
+    @Test
+    void windowAndOutputTogetherIsAUsageError() throws IOException {
+        assertThat(run("--window", "-o", dir.resolve("x.png").toString(), scene().toString())).isEqualTo(ExitCode.USAGE);
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("--window", "-o");
+        assertThat(dir.resolve("x.png")).doesNotExist();
+    }
+
+    @Test
+    void withoutADisplayWindowSaysSoAndExitsThree() throws IOException {
+        assumeTrue(GraphicsEnvironment.isHeadless(), "a display is there: ViewWindowTest covers the window");
+        assertThat(run("--window", scene().toString())).isEqualTo(ExitCode.IO);
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("--window cannot open a window").doesNotContain("Exception");
+    }
+}

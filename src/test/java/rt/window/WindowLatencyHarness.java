@@ -1,0 +1,97 @@
+package rt.window;
+
+import java.awt.event.KeyEvent;
+import java.io.FileInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.ArrayBlockingQueue;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.TimeUnit;
+import rt.parse.SceneReader;
+import rt.render.RenderOptions;
+import rt.scene.Scene;
+
+/**
+ * Prints key-to-screen latencies of the window (a harness, not a test): for each scene, opens
+ * the window at 512×512, presses Right/Left alternately, and times from just before the key
+ * event is dispatched to the end of the paint that shows the first (coarse) and the first
+ * full-resolution frame of the new view. The next key comes as soon as the full frame is
+ * shown, so each press also abandons a supersampling pass in progress.
+ *
+ * <pre>DISPLAY=:99 java -cp target/classes:target/test-classes rt.window.WindowLatencyHarness ../shared/reference/*.rts</pre>
+ */
+public final class WindowLatencyHarness {
+    private static final int WARM_UP = 8, PRESSES = 20;
+
+    public static void main(String[] args) throws Exception {
+        System.out.printf("%-28s %26s %26s%n", "scene (512x512, 2 threads)", "coarse ms: median / max", "full ms: median / max");
+        for (String a : args) measure(Path.of(a));
+        System.exit(0);
+    }
+
+    private static void measure(Path file) throws IOException, InterruptedException {
+        Scene scene;
+        try (InputStream in = new FileInputStream(file.toFile())) {
+            scene = SceneReader.read(in).scene();
+        }
+        PrintStream quiet = new PrintStream(java.io.OutputStream.nullOutputStream());
+        ViewWindow w = ViewWindow.open(scene, RenderOptions.defaults(), Files.createTempDirectory("rt-latency"), quiet, quiet);
+        BlockingQueue<long[]> shown = new ArrayBlockingQueue<>(64); // generation, full?, nanos
+        ViewWindow.onEventThread(() -> w.panel().addShownListener(
+                (f, t) -> shown.offer(new long[] {f.generation(), f.stage().fullSize() && f.stage().samples() == 1 ? 1 : 0, t})));
+        awaitFull(shown, -1);
+        List<Double> coarse = new ArrayList<>(), full = new ArrayList<>();
+        for (int i = 0; i < WARM_UP + PRESSES; i++) {
+            int key = i % 2 == 0 ? KeyEvent.VK_RIGHT : KeyEvent.VK_LEFT;
+            long[] sent = new long[2];
+            shown.clear();
+            ViewWindow.onEventThread(() -> {
+                sent[0] = System.nanoTime();
+                var p = w.panel();
+                p.dispatchEvent(new KeyEvent(p, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, key, KeyEvent.CHAR_UNDEFINED));
+                sent[1] = p.frame().generation() + 1;
+            });
+            long[] first = next(shown, sent[1]);
+            long[] f = first[1] == 1 ? first : awaitFull(shown, sent[1]);
+            if (i >= WARM_UP) {
+                coarse.add((first[2] - sent[0]) / 1e6);
+                full.add((f[2] - sent[0]) / 1e6);
+            }
+        }
+        ViewWindow.onEventThread(w::close);
+        System.out.printf(Locale.ROOT, "%-28s %12.1f / %-12.1f %12.1f / %-12.1f%n", file.getFileName(),
+                median(coarse), max(coarse), median(full), max(full));
+    }
+
+    /** The next shown frame of view {@code generation} (any view if −1). */
+    private static long[] next(BlockingQueue<long[]> q, long generation) throws InterruptedException {
+        while (true) {
+            long[] s = q.poll(120, TimeUnit.SECONDS);
+            if (s == null) throw new IllegalStateException("no frame shown");
+            if (generation < 0 || s[0] == generation) return s;
+        }
+    }
+
+    private static long[] awaitFull(BlockingQueue<long[]> q, long generation) throws InterruptedException {
+        while (true) {
+            long[] s = next(q, generation);
+            if (s[1] == 1) return s;
+        }
+    }
+
+    private static double median(List<Double> v) {
+        double[] a = v.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+        return a.length % 2 == 1 ? a[a.length / 2] : (a[a.length / 2 - 1] + a[a.length / 2]) / 2;
+    }
+
+    private static double max(List<Double> v) { return v.stream().mapToDouble(Double::doubleValue).max().orElse(0); }
+
+    private WindowLatencyHarness() {}
+
+}
