@@ -148,9 +148,9 @@ public final class ViewWindow {
     private void updateTitle() {
         Frame f = panel.frame();
         boolean current = f != null && f.camera().equals(requested) && f.width() == requestedWidth && f.height() == requestedHeight;
-        String state = f == null || !current ? "rendering" : f.stage().label() + (f.last() ? " (done)" : "");
+        String state = f == null || !current ? "rendering" : f.stage().label() + (f.last() ? " done" : "");
         // ASCII separators: simple window managers' title fonts lack the dashes
-        window.setTitle(String.format(Locale.ROOT, "rt | %s | %dx%d | last full frame %s | step %.3g%s",
+        window.setTitle(String.format(Locale.ROOT, "rt | %s | %dx%d | full frame %s | step %.3g%s",
                 state, requestedWidth, requestedHeight, lastFullMillis < 0 ? "-" : lastFullMillis + " ms",
                 nav.step(), note));
     }

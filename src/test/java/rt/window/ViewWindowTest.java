@@ -58,7 +58,7 @@ class ViewWindowTest {
         assertThat(first.getWidth()).isEqualTo(160);
         double[] ball = ballCentroidAndArea(first);
         assertThat(ball[0]).isCloseTo(80, org.assertj.core.data.Offset.offset(2.0));
-        assertThat(onEdt(() -> w.frame().getTitle())).contains("16 spp (done)", "160x120", "last full frame", "step 0.300");
+        assertThat(onEdt(() -> w.frame().getTitle())).contains("16 spp done", "160x120", "full frame", "step 0.300");
 
         press(KeyEvent.VK_RIGHT, 0);
         double[] turned = ballCentroidAndArea(settled());

@@ -22,14 +22,18 @@ import rt.scene.Scene;
  * the window at 512×512, presses Right/Left alternately, and times from just before the key
  * event is dispatched to the end of the paint that shows the first (coarse) and the first
  * full-resolution frame of the new view. The next key comes as soon as the full frame is
- * shown, so each press also abandons a supersampling pass in progress.
+ * shown, so each press also abandons the 4 spp pass in progress; with
+ * {@code -Drt.harness.settle=true} it comes only once the last stage is done (an idle window).
  *
  * <pre>DISPLAY=:99 java -cp target/classes:target/test-classes rt.window.WindowLatencyHarness ../shared/reference/*.rts</pre>
  */
 public final class WindowLatencyHarness {
     private static final int WARM_UP = 8, PRESSES = 20;
+    private static final boolean SETTLE = Boolean.getBoolean("rt.harness.settle");
 
     public static void main(String[] args) throws Exception {
+        System.out.printf("keys pressed %s; %d cores%n", SETTLE ? "when the window is idle" : "while the 4 spp stage renders",
+                Runtime.getRuntime().availableProcessors());
         System.out.printf("%-28s %26s %26s%n", "scene (512x512, 2 threads)", "coarse ms: median / max", "full ms: median / max");
         for (String a : args) measure(Path.of(a));
         System.exit(0);
@@ -42,10 +46,11 @@ public final class WindowLatencyHarness {
         }
         PrintStream quiet = new PrintStream(java.io.OutputStream.nullOutputStream());
         ViewWindow w = ViewWindow.open(scene, RenderOptions.defaults(), Files.createTempDirectory("rt-latency"), quiet, quiet);
-        BlockingQueue<long[]> shown = new ArrayBlockingQueue<>(64); // generation, full?, nanos
+        BlockingQueue<long[]> shown = new ArrayBlockingQueue<>(64); // generation, full?, nanos, last?
         ViewWindow.onEventThread(() -> w.panel().addShownListener(
-                (f, t) -> shown.offer(new long[] {f.generation(), f.stage().fullSize() && f.stage().samples() == 1 ? 1 : 0, t})));
-        awaitFull(shown, -1);
+                (f, t) -> shown.offer(new long[] {f.generation(), f.stage().fullSize() && f.stage().samples() == 1 ? 1 : 0, t,
+                        f.last() ? 1 : 0})));
+        while (!fullShown(w)) Thread.sleep(10); // the listener may come after the first frames
         List<Double> coarse = new ArrayList<>(), full = new ArrayList<>();
         for (int i = 0; i < WARM_UP + PRESSES; i++) {
             int key = i % 2 == 0 ? KeyEvent.VK_RIGHT : KeyEvent.VK_LEFT;
@@ -59,6 +64,7 @@ public final class WindowLatencyHarness {
             });
             long[] first = next(shown, sent[1]);
             long[] f = first[1] == 1 ? first : awaitFull(shown, sent[1]);
+            if (SETTLE) while (next(shown, sent[1])[3] == 0) { /* until the last stage is on screen */ }
             if (i >= WARM_UP) {
                 coarse.add((first[2] - sent[0]) / 1e6);
                 full.add((f[2] - sent[0]) / 1e6);
@@ -69,12 +75,21 @@ public final class WindowLatencyHarness {
                 median(coarse), max(coarse), median(full), max(full));
     }
 
-    /** The next shown frame of view {@code generation} (any view if −1). */
+    private static boolean fullShown(ViewWindow w) {
+        boolean[] r = new boolean[1];
+        ViewWindow.onEventThread(() -> {
+            var f = w.panel().frame();
+            r[0] = f != null && f.stage().fullSize();
+        });
+        return r[0];
+    }
+
+    /** The next shown frame of view {@code generation}. */
     private static long[] next(BlockingQueue<long[]> q, long generation) throws InterruptedException {
         while (true) {
             long[] s = q.poll(120, TimeUnit.SECONDS);
             if (s == null) throw new IllegalStateException("no frame shown");
-            if (generation < 0 || s[0] == generation) return s;
+            if (s[0] == generation) return s;
         }
     }
 
