@@ -77,6 +77,11 @@ public final class ViewWindow {
     /** Opens the window and returns once the user has closed it. Throws {@link java.awt.HeadlessException} without a display. */
     public static void showAndWait(Scene scene, RenderOptions options, Path saveDir, PrintStream out, PrintStream err)
             throws InterruptedException {
+        // a bug in a render thread or a key action: one line, no stack trace (RT_DEBUG=1 shows it)
+        Thread.setDefaultUncaughtExceptionHandler((t, e) -> {
+            err.println("rt: internal error in the window (" + t.getName() + "): " + e + " (please report it, with the scene)");
+            if (System.getenv("RT_DEBUG") != null) e.printStackTrace(err);
+        });
         ViewWindow w = open(scene, options, saveDir, out, err);
         w.closed.await();
     }

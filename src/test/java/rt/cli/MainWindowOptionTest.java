@@ -33,6 +33,28 @@ class MainWindowOptionTest {
     }
 
     @Test
+    void withADisplayWindowOpensAndReturnsZeroWhenClosed() throws Exception {
+        assumeTrue(!GraphicsEnvironment.isHeadless(), "no display: run under Xvfb (DISPLAY set)");
+        Path scene = scene();
+        int[] status = {-1};
+        Thread cli = new Thread(() -> status[0] = run("--window", "--size", "64x48", scene.toString()));
+        cli.start();
+        java.awt.Frame shown = null;
+        for (long end = System.nanoTime() + 30_000_000_000L; shown == null && System.nanoTime() < end; Thread.sleep(20)) {
+            for (java.awt.Frame f : java.awt.Frame.getFrames()) {
+                if (f.isShowing() && f.getTitle().startsWith("rt |")) shown = f;
+            }
+        }
+        assertThat(shown).as("the window; status %d, stderr: %s", status[0], err).isNotNull();
+        assertThat(cli.isAlive()).as("rt waits while the window is open").isTrue();
+        java.awt.Frame window = shown;
+        javax.swing.SwingUtilities.invokeAndWait(window::dispose);
+        cli.join(10_000);
+        assertThat(cli.isAlive()).isFalse();
+        assertThat(status[0]).isEqualTo(ExitCode.OK);
+    }
+
+    @Test
     void withoutADisplayWindowSaysSoAndExitsThree() throws IOException {
         assumeTrue(GraphicsEnvironment.isHeadless(), "a display is there: ViewWindowTest covers the window");
         assertThat(run("--window", scene().toString())).isEqualTo(ExitCode.IO);

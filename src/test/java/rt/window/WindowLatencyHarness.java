@@ -34,9 +34,14 @@ public final class WindowLatencyHarness {
     public static void main(String[] args) throws Exception {
         System.out.printf("keys pressed %s; %d cores%n", SETTLE ? "when the window is idle" : "while the 4 spp stage renders",
                 Runtime.getRuntime().availableProcessors());
-        System.out.printf("%-28s %26s %26s%n", "scene (512x512, 2 threads)", "coarse ms: median / max", "full ms: median / max");
-        for (String a : args) measure(Path.of(a));
-        System.exit(0);
+        System.out.printf("%-26s %28s %28s %s%n", "scene (512x512)", "coarse ms: min/median/max", "full ms: min/median/max", "render alone ms (median)");
+        int status = 1;
+        try {
+            for (String a : args) measure(Path.of(a));
+            status = 0;
+        } finally {
+            System.exit(status); // the AWT threads would keep the JVM alive
+        }
     }
 
     private static void measure(Path file) throws IOException, InterruptedException {
@@ -71,8 +76,16 @@ public final class WindowLatencyHarness {
             }
         }
         ViewWindow.onEventThread(w::close);
-        System.out.printf(Locale.ROOT, "%-28s %12.1f / %-12.1f %12.1f / %-12.1f%n", file.getFileName(),
-                median(coarse), max(coarse), median(full), max(full));
+        // the same full frame rendered alone, interleaved in this run: the window's overhead is the difference
+        rt.render.Renderer alone = new rt.render.Renderer(scene, RenderOptions.defaults());
+        List<Double> direct = new ArrayList<>();
+        for (int i = 0; i < 7; i++) {
+            long t = System.nanoTime();
+            alone.render(scene.camera(), 512, 512, 1, () -> false, n -> {});
+            direct.add((System.nanoTime() - t) / 1e6);
+        }
+        System.out.printf(Locale.ROOT, "%-26s %12s %28s %10.1f%n", file.getFileName(), summary(coarse), summary(full),
+                median(direct));
     }
 
     private static boolean fullShown(ViewWindow w) {
@@ -98,6 +111,11 @@ public final class WindowLatencyHarness {
             long[] s = next(q, generation);
             if (s[1] == 1) return s;
         }
+    }
+
+    private static String summary(List<Double> v) {
+        double min = v.stream().mapToDouble(Double::doubleValue).min().orElse(0);
+        return String.format(Locale.ROOT, "%6.1f / %6.1f / %6.1f", min, median(v), max(v));
     }
 
     private static double median(List<Double> v) {
