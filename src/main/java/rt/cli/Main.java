@@ -32,11 +32,13 @@ import rt.render.Renderer;
 /** {@code java -jar rt.jar [options] [FILE...] < scene.rts > out.png} */
 @Command(name = "rt", mixinStandardHelpOptions = true, versionProvider = Main.Version.class, sortOptions = false,
         description = {
-            "Renders an RTS scene (read from standard input, or from the FILEs concatenated in order)",
-            "and writes a PNG image to standard output or to the --output file.", ""},
-        footer = {"", "Exit status: 0 image written; 1 --strict and the input had problems; 2 bad command line;",
-            "3 input unreadable, output unwritable or a terminal; 4 internal error.",
-            "Messages about the input go to standard error as rts:LINE: warning|error: text."})
+            "Renders an RTS scene, read from standard input (or from the FILEs, concatenated in order), "
+                    + "and writes a PNG image to standard output or to the --output file.", ""},
+        footer = {"", "Exit status:", "  0  image written (input messages, if any, were printed)",
+            "  1  --strict, and the input had warnings or errors: no image", "  2  bad command line",
+            "  3  input unreadable, output unwritable, or standard output is a terminal", "  4  internal error",
+            "", "Messages about the input go to standard error as rts:LINE: warning|error: text",
+            "", "Example: java -jar rt.jar < scene.rts > out.png"})
 public final class Main implements Callable<Integer> {
     @Parameters(arity = "0..*", paramLabel = "FILE", description = "scene files, read in order as one input (default: standard input)")
     private List<Path> files = new ArrayList<>();
@@ -45,7 +47,7 @@ public final class Main implements Callable<Integer> {
     private Path output;
 
     @Option(names = "--size", paramLabel = "WxH", converter = SizeConverter.class, description = "image size (default: 512x512)")
-    private int[] size = {512, 512};
+    private Size size = new Size(512, 512);
 
     @Option(names = "--threads", paramLabel = "N", description = "render threads (default: all cores, ${DEFAULT-VALUE}); the image is the same for any N")
     private int threads = Runtime.getRuntime().availableProcessors();
@@ -114,7 +116,7 @@ public final class Main implements Callable<Integer> {
             return ExitCode.INPUT_REJECTED;
         }
 
-        RenderOptions options = new RenderOptions(size[0], size[1], samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads);
+        RenderOptions options = new RenderOptions(size.width(), size.height(), samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads);
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         long renderStart = System.nanoTime();
@@ -159,15 +161,18 @@ public final class Main implements Callable<Integer> {
         return new SequenceInputStream(Collections.enumeration(streams));
     }
 
+    /** An image size in pixels. */
+    record Size(int width, int height) {}
+
     /** Parses {@code WxH}. */
-    static final class SizeConverter implements CommandLine.ITypeConverter<int[]> {
+    static final class SizeConverter implements CommandLine.ITypeConverter<Size> {
         @Override
-        public int[] convert(String value) {
+        public Size convert(String value) {
             String[] parts = value.toLowerCase(java.util.Locale.ROOT).split("x");
             try {
                 if (parts.length == 2) {
                     int w = Integer.parseInt(parts[0].trim()), h = Integer.parseInt(parts[1].trim());
-                    if (w >= 1 && h >= 1 && (long) w * h <= 1L << 28) return new int[] {w, h};
+                    if (w >= 1 && h >= 1 && (long) w * h <= 1L << 28) return new Size(w, h);
                 }
             } catch (NumberFormatException ignored) {
                 // reported below

@@ -23,5 +23,16 @@ public record Vec3(double x, double y, double z) {
         return len == 0 ? this : times(1 / len);
     }
 
+    /** Component-wise ==, so −0.0 equals 0.0 (a record's default equals would tell them apart). */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Vec3 v && x == v.x && y == v.y && z == v.z;
+    }
+
+    @Override
+    public int hashCode() {
+        return java.util.Objects.hash(x + 0.0, y + 0.0, z + 0.0);
+    }
+
     public double maxAbs() { return Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))); }
 }
