@@ -72,8 +72,8 @@ public final class Main implements Callable<Integer> {
         System.exit(run(args, System.err));
     }
 
-    /** Runs the command line; returns the exit status. */
-    static int run(String[] args, PrintStream err) {
+    /** Runs the command line as {@code main} would, messages to {@code err}; returns the exit status. */
+    public static int run(String[] args, PrintStream err) {
         CommandLine cl = new CommandLine(new Main(err));
         cl.setErr(new java.io.PrintWriter(err, true));
         cl.setExecutionExceptionHandler((e, cmd, parsed) -> {

@@ -1,0 +1,103 @@
+package rt.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class MainTest {
+    @TempDir Path tmp;
+    final ByteArrayOutputStream err = new ByteArrayOutputStream();
+
+    int run(String... args) {
+        return Main.run(args, new PrintStream(err, true));
+    }
+
+    Path scene(String text) throws IOException {
+        Path p = tmp.resolve("s" + System.nanoTime() + ".rts");
+        Files.writeString(p, text);
+        return p;
+    }
+
+    @Test
+    void writesAPngOfTheAskedSize() throws IOException {
+        Path out = tmp.resolve("out.png");
+        assertThat(run("--size", "40x30", "-o", out.toString(), scene("vv 0 0 -5 1 0 0\nss 0\n").toString())).isZero();
+        var img = ImageIO.read(out.toFile());
+        assertThat(img.getWidth()).isEqualTo(40);
+        assertThat(img.getHeight()).isEqualTo(30);
+        assertThat(img.getRGB(20, 15) & 0xffffff).isNotZero();
+        assertThat(err.toString()).isEmpty();
+    }
+
+    @Test
+    void filesAreReadAsOneConcatenatedInput() throws IOException {
+        Path out = tmp.resolve("out.png");
+        Path a = scene("vv 0 0 -5 1 0 0\n"), b = scene("ss 0\nnonsense\n");
+        assertThat(run("--size", "8x8", "-o", out.toString(), a.toString(), b.toString())).isZero();
+        assertThat(err.toString()).contains("rts:3: warning: unknown line type 'nonsense'");
+        assertThat(ImageIO.read(out.toFile()).getRGB(4, 4) & 0xffffff).isNotZero();
+    }
+
+    @Test
+    void inputProblemsArePrintedAndTheImageIsStillWritten() throws IOException {
+        Path out = tmp.resolve("out.png");
+        assertThat(run("--size", "8x8", "-o", out.toString(), scene("vv 0 0 -5 1 0 0\nss 7\nss 0\n").toString())).isZero();
+        assertThat(err.toString()).startsWith("rts:2: error: ss: vertex index 7 does not exist");
+        assertThat(out).exists();
+    }
+
+    @Test
+    void strictRefusesAnInputWithProblems() throws IOException {
+        Path out = tmp.resolve("out.png");
+        assertThat(run("--strict", "-o", out.toString(), scene("vv 0 0 -5 1 0 0\nss 7\n").toString()))
+                .isEqualTo(ExitCode.INPUT_REJECTED);
+        assertThat(out).doesNotExist();
+        assertThat(err.toString()).contains("--strict");
+        assertThat(run("--strict", "--size", "4x4", "-o", out.toString(), scene("vv 0 0 -5 1 0 0\nss 0\n").toString()))
+                .isZero();
+    }
+
+    @Test
+    void badCommandLinesExitWithUsage() {
+        assertThat(run("--size", "0x5")).isEqualTo(ExitCode.USAGE);
+        assertThat(run("--size", "big")).isEqualTo(ExitCode.USAGE);
+        assertThat(run("--threads", "0", "-o", "x.png")).isEqualTo(ExitCode.USAGE);
+        assertThat(run("--no-such-option")).isEqualTo(ExitCode.USAGE);
+        assertThat(err.toString()).doesNotContain("Exception").doesNotContain("\tat ");
+    }
+
+    @Test
+    void missingInputFileIsAnIoError() {
+        assertThat(run("-o", tmp.resolve("o.png").toString(), tmp.resolve("missing.rts").toString())).isEqualTo(ExitCode.IO);
+        assertThat(err.toString()).contains("missing.rts").doesNotContain("\tat ");
+    }
+
+    @Test
+    void unwritableOutputIsAnIoError() throws IOException {
+        assertThat(run("--size", "2x2", "-o", tmp.resolve("no/such/dir/o.png").toString(), scene("").toString()))
+                .isEqualTo(ExitCode.IO);
+        assertThat(err.toString()).contains("cannot write");
+    }
+
+    @Test
+    void threadCountDoesNotChangeTheBytes() throws IOException {
+        Path s = scene("vv 0 0 -5 1 0 0\nss 0\nvv 0 -1 0 0 1 0\nps 1\nvv 3 3 3 0 0 0\npl 2 1\n");
+        Path one = tmp.resolve("1.png"), four = tmp.resolve("4.png");
+        assertThat(run("--size", "97x61", "--threads", "1", "-o", one.toString(), s.toString())).isZero();
+        assertThat(run("--size", "97x61", "--threads", "4", "-o", four.toString(), s.toString())).isZero();
+        assertThat(Files.readAllBytes(four)).isEqualTo(Files.readAllBytes(one));
+    }
+
+    @Test
+    void versionAndHelp() {
+        assertThat(run("--version")).isZero();
+        assertThat(run("--help")).isZero();
+    }
+}

@@ -1,0 +1,71 @@
+package rt.golden;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
+import rt.cli.Main;
+
+/**
+ * Renders every {@code scenes/NAME.rts} through the command line (with the options in
+ * {@code scenes/NAME.args}, if present) and compares it with {@code expected-images/NAME.png}.
+ * Tolerance: every pixel within 1 level per channel (rendering is deterministic; the level
+ * allows for last-bit differences of {@code Math.pow} between JVMs). Expected images are
+ * only ever written by {@code scripts/regenerate-expected-images.sh}, never by a test.
+ */
+class GoldenImageTest {
+    static final Path SCENES = Path.of("scenes"), EXPECTED = Path.of("expected-images");
+
+    static Stream<String> scenes() throws IOException {
+        try (Stream<Path> files = Files.list(SCENES)) {
+            return files.map(p -> p.getFileName().toString()).filter(n -> n.endsWith(".rts"))
+                    .map(n -> n.substring(0, n.length() - 4)).sorted().toList().stream();
+        }
+    }
+
+    static List<String> options(String name) throws IOException {
+        Path args = SCENES.resolve(name + ".args");
+        List<String> out = new ArrayList<>();
+        if (Files.exists(args)) {
+            for (String word : Files.readString(args).trim().split("\\s+")) if (!word.isEmpty()) out.add(word);
+        }
+        return out;
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("scenes")
+    void rendersAsExpected(String name, @TempDir Path tmp) throws IOException {
+        Path expected = EXPECTED.resolve(name + ".png");
+        assertThat(expected).as("expected image for scenes/%s.rts (make it with scripts/regenerate-expected-images.sh)", name)
+                .exists();
+        Path out = tmp.resolve(name + ".png");
+        List<String> args = options(name);
+        args.addAll(List.of("-o", out.toString(), SCENES.resolve(name + ".rts").toString()));
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int status = Main.run(args.toArray(String[]::new), new PrintStream(err, true));
+        assertThat(status).as("exit status; stderr:%n%s", err).isZero();
+        ImageCompare c = ImageCompare.of(ImageIO.read(out.toFile()), ImageIO.read(expected.toFile()));
+        assertThat(c.largest()).as("%s: %s", name, c).isLessThanOrEqualTo(1);
+    }
+
+    @Test
+    void theScenesTogetherUseEveryLineType() throws IOException {
+        StringBuilder all = new StringBuilder();
+        for (String name : scenes().toList()) all.append(Files.readString(SCENES.resolve(name + ".rts")));
+        for (String type : List.of("##", "vv", "am", "dm", "sm", "ts", "ss", "ps", "se", "pl", "dl", "cc", "tx", "rx",
+                "hx", "ux", "ix", "so", "eo", "io", "rv")) {
+            assertThat(all.toString()).as("a scene uses '%s'", type).containsPattern("(?m)^\\s*" + type + "(\\s|$)");
+        }
+    }
+}
