@@ -1,5 +1,6 @@
 package rt.accel;
 
+import java.util.Arrays;
 import java.util.IdentityHashMap;
 import java.util.Map;
 import rt.math.Affine;
@@ -49,18 +50,18 @@ public final class SceneGeometry {
     public final double[] materials;
 
     private SceneGeometry(Builder b) {
-        sphereToUnit = java.util.Arrays.copyOf(b.sph, b.nSph * 12);
-        sphereMaterial = java.util.Arrays.copyOf(b.sphMat, b.nSph);
+        sphereToUnit = Arrays.copyOf(b.sph, b.nSph * 12);
+        sphereMaterial = Arrays.copyOf(b.sphMat, b.nSph);
         sphereCount = b.nSph;
-        triangleCorners = java.util.Arrays.copyOf(b.tri, b.nTri * 9);
-        triangleNormals = java.util.Arrays.copyOf(b.triN, b.nTri * 9);
-        triangleFacet = java.util.Arrays.copyOf(b.triG, b.nTri * 3);
-        triangleMaterial = java.util.Arrays.copyOf(b.triMat, b.nTri);
+        triangleCorners = Arrays.copyOf(b.tri, b.nTri * 9);
+        triangleNormals = Arrays.copyOf(b.triN, b.nTri * 9);
+        triangleFacet = Arrays.copyOf(b.triG, b.nTri * 3);
+        triangleMaterial = Arrays.copyOf(b.triMat, b.nTri);
         triangleCount = b.nTri;
-        planes = java.util.Arrays.copyOf(b.pln, b.nPln * 6);
-        planeMaterial = java.util.Arrays.copyOf(b.plnMat, b.nPln);
+        planes = Arrays.copyOf(b.pln, b.nPln * 6);
+        planeMaterial = Arrays.copyOf(b.plnMat, b.nPln);
         planeCount = b.nPln;
-        materials = java.util.Arrays.copyOf(b.mat, b.nMat * MATERIAL_STRIDE);
+        materials = Arrays.copyOf(b.mat, b.nMat * MATERIAL_STRIDE);
     }
 
     public static SceneGeometry of(Scene scene) {
@@ -79,7 +80,7 @@ public final class SceneGeometry {
     void bounds(int id, double[] out, int at) {
         if (id < sphereCount) {
             // unit→world U = (world→unit)⁻¹; the ellipsoid's half extent on axis i is ‖row i of U's linear part‖
-            Affine u = Affine.of(java.util.Arrays.copyOfRange(sphereToUnit, 12 * id, 12 * id + 12)).inverse();
+            Affine u = Affine.of(Arrays.copyOfRange(sphereToUnit, 12 * id, 12 * id + 12)).inverse();
             for (int i = 0; i < 3; i++) {
                 double e = Math.sqrt(sq(u.get(i, 0)) + sq(u.get(i, 1)) + sq(u.get(i, 2)));
                 e *= 1 + 1e-12; // cover rounding in the inverse
@@ -117,7 +118,7 @@ public final class SceneGeometry {
         int material(Material m) {
             Integer known = materialIndex.get(m);
             if (known != null) return known;
-            if (mat.length < (nMat + 1) * MATERIAL_STRIDE) mat = java.util.Arrays.copyOf(mat, mat.length * 2);
+            if (mat.length < (nMat + 1) * MATERIAL_STRIDE) mat = Arrays.copyOf(mat, mat.length * 2);
             int o = nMat * MATERIAL_STRIDE;
             put(mat, o, m.ambient());
             put(mat, o + 3, m.diffuse());
@@ -139,8 +140,8 @@ public final class SceneGeometry {
             Affine unitToWorld = m.times(Affine.translation(c.x(), c.y(), c.z())).times(Affine.scale(r, r, r));
             if (unitToWorld.isSingular()) return; // a radius far below the CMT's scale: nothing to see
             if (sph.length < (nSph + 1) * 12) {
-                sph = java.util.Arrays.copyOf(sph, sph.length * 2);
-                sphMat = java.util.Arrays.copyOf(sphMat, sphMat.length * 2);
+                sph = Arrays.copyOf(sph, sph.length * 2);
+                sphMat = Arrays.copyOf(sphMat, sphMat.length * 2);
             }
             unitToWorld.inverse().copyInto(sph, 12 * nSph);
             sphMat[nSph++] = material(s.material());
@@ -151,8 +152,8 @@ public final class SceneGeometry {
             Vec3 q = m.applyToPoint(v.position(p.vertex()));
             if (n.isZero() || !Double.isFinite(n.x() + n.y() + n.z())) return;
             if (pln.length < (nPln + 1) * 6) {
-                pln = java.util.Arrays.copyOf(pln, pln.length * 2);
-                plnMat = java.util.Arrays.copyOf(plnMat, plnMat.length * 2);
+                pln = Arrays.copyOf(pln, pln.length * 2);
+                plnMat = Arrays.copyOf(plnMat, plnMat.length * 2);
             }
             put(pln, 6 * nPln, q);
             put(pln, 6 * nPln + 3, n);
@@ -177,10 +178,10 @@ public final class SceneGeometry {
             }
             if (tri.length < (nTri + 1) * 9) {
                 int cap = tri.length / 9 * 2;
-                tri = java.util.Arrays.copyOf(tri, cap * 9);
-                triN = java.util.Arrays.copyOf(triN, cap * 9);
-                triG = java.util.Arrays.copyOf(triG, cap * 3);
-                triMat = java.util.Arrays.copyOf(triMat, cap);
+                tri = Arrays.copyOf(tri, cap * 9);
+                triN = Arrays.copyOf(triN, cap * 9);
+                triG = Arrays.copyOf(triG, cap * 3);
+                triMat = Arrays.copyOf(triMat, cap);
             }
             int o = 9 * nTri;
             put(tri, o, a);
