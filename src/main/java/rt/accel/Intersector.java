@@ -240,8 +240,11 @@ public final class Intersector {
     /**
      * Watertight ray/triangle test (Woop, Benthin, Wald 2013): the triangle is sheared into
      * the ray's frame and the three edge functions are evaluated there; a point on an edge or
-     * vertex shared by two triangles is inside at least one of them. Returns t (and sets the
-     * barycentrics) or +∞.
+     * vertex shared by two triangles is inside at least one of them. The distance t is then
+     * taken from the plane equation with the unit facet normal rather than from the sheared
+     * coordinates: it is exact for axis-aligned triangles and a few ulps closer in general,
+     * which matters where a shadow ray's crossing lies right at the reference's 0.001 cut-off
+     * (the course's checkerboard). Returns t (and sets the barycentrics) or +∞.
      */
     double triangle(int i, double tMin, double tMax) {
         final double[] p = g.triangleCorners;
@@ -261,7 +264,10 @@ public final class Intersector {
         if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return Double.POSITIVE_INFINITY;
         double det = u + v + w;
         if (det == 0) return Double.POSITIVE_INFINITY;
-        double t = (u * az + v * bz + w * cz) * shz / det;
+        // t from the plane equation with the unit facet normal: (a − o)·n / (d·n)
+        final double[] fn = g.triangleFacet;
+        double nx = fn[3 * i], ny = fn[3 * i + 1], nz = fn[3 * i + 2];
+        double t = ((p[o] - ox) * nx + (p[o + 1] - oy) * ny + (p[o + 2] - oz) * nz) / (dx * nx + dy * ny + dz * nz);
         if (!(t > tMin && t < tMax)) return Double.POSITIVE_INFINITY;
         ua = u / det;
         ub = v / det;
