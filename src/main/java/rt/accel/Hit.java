@@ -10,6 +10,11 @@ public final class Hit {
     public int kind;
     /** Index of the primitive within its kind. */
     public int index;
+    /**
+     * For a sphere: whether the ray met it at the far root, leaving it — so it sees the inside.
+     * Exact where the sign of n·d is not: a ray tangent to the sphere meets the near root.
+     */
+    public boolean inside;
     /** Barycentric weights of a triangle's corners a, b, c. */
     public double wa, wb, wc;
 }

@@ -23,8 +23,9 @@ public final class Intersector {
     private double ox, oy, oz, dx, dy, dz, ix, iy, iz;
     private int kx, ky, kz;
     private double shx, shy, shz;
-    // barycentrics of the last triangle hit by triangle()
+    // barycentrics of the last triangle hit by triangle(); whether sphere() last returned its far root
     private double ua, ub, uc;
+    private boolean farRoot;
 
     public Intersector(SceneGeometry g, Bvh bvh) {
         this.g = g;
@@ -164,6 +165,7 @@ public final class Intersector {
         if (p < g.sphereCount) {
             hit.kind = Hit.SPHERE;
             hit.index = p;
+            hit.inside = farRoot;
         } else {
             hit.kind = Hit.TRIANGLE;
             hit.index = p - g.sphereCount;
@@ -232,8 +234,14 @@ public final class Intersector {
         double s0 = q, s1 = q != 0 ? c / q : 0;
         if (s0 > s1) { double s = s0; s0 = s1; s1 = s; }
         double t0 = s0 / len, t1 = s1 / len;
-        if (t0 > tMin && t0 < tMax) return t0;
-        if (t1 > tMin && t1 < tMax) return t1;
+        if (t0 > tMin && t0 < tMax) {
+            farRoot = false;
+            return t0;
+        }
+        if (t1 > tMin && t1 < tMax) {
+            farRoot = true;
+            return t1;
+        }
         return Double.POSITIVE_INFINITY;
     }
 

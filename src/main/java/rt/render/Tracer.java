@@ -48,6 +48,7 @@ final class Tracer {
         // geometric normal (gx, gy, gz) and shading normal (nx, ny, nz), both world space
         double gx, gy, gz, nx, ny, nz;
         int material;
+        boolean blended = false; // a curved triangle's shading normal differs from the geometric one
         final SceneGeometry g = s.geometry;
         switch (hit.kind) {
             case Hit.SPHERE -> {
@@ -88,6 +89,7 @@ final class Tracer {
                     ny = gy;
                     nz = gz;
                 } else { // curved: the linear blend of the unit corner normals
+                    blended = true;
                     nx = hit.wa * n[o] + hit.wb * n[o + 3] + hit.wc * n[o + 6];
                     ny = hit.wa * n[o + 1] + hit.wb * n[o + 4] + hit.wc * n[o + 7];
                     nz = hit.wa * n[o + 2] + hit.wb * n[o + 5] + hit.wc * n[o + 8];
@@ -101,8 +103,9 @@ final class Tracer {
                 material = g.triangleMaterial[i];
             }
         }
-        // two-sided surfaces: both normals face the incoming ray
-        if (gx * dx + gy * dy + gz * dz > 0) {
+        // two-sided surfaces: both normals face the incoming ray (a sphere knows which side it
+        // was met from, which stays right for tangent rays where the sign of g·d is noise)
+        if (hit.kind == Hit.SPHERE ? hit.inside : gx * dx + gy * dy + gz * dz > 0) {
             gx = -gx;
             gy = -gy;
             gz = -gz;
@@ -175,8 +178,11 @@ final class Tracer {
             double dn = ddx * ux + ddy * uy + ddz * uz;
             double rx = ddx - 2 * dn * ux, ry = ddy - 2 * dn * uy, rz = ddz - 2 * dn * uz;
             double offset = RELATIVE_OFFSET * Math.max(1, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))));
-            // leave on the side the reflected ray goes to
-            double side = rx * gx + ry * gy + rz * gz >= 0 ? offset : -offset;
+            // Leave on the incoming side (g faces it, and r·g = −d·g ≥ 0 there), unless a curved
+            // triangle's blended normal sends r through the surface. Not the sign of r·g alone:
+            // for a ray tangent to a sphere it is rounding noise and could start r inside.
+            boolean through = blended && rx * gx + ry * gy + rz * gz < 0;
+            double side = through ? -offset : offset;
             reflectionRays++;
             trace(x + side * gx, y + side * gy, z + side * gz, rx, ry, rz, depth + 1, weight * ks, out);
             r += ksr * out[0];
