@@ -24,7 +24,7 @@ import rt.window.ProgressiveRenderer.Frame;
 
 /**
  * The real window, driven by key events, read back from what it paints. Needs a display
- * (run under Xvfb: see .ci/xvfb-test-setup.sh); skipped when headless.
+ * (run under Xvfb, as .ci/run does); skipped when headless.
  */
 class ViewWindowTest {
     /** A lit ball straight ahead of the default camera, on black. */
