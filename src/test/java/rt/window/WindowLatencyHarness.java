@@ -25,6 +25,10 @@ import rt.scene.Scene;
  * shown, so each press also abandons the 4 spp pass in progress; with
  * {@code -Drt.harness.settle=true} it comes only once the last stage is done (an idle window).
  *
+ * Also printed: the median time the full stage itself took to render, and the same frame
+ * rendered alone (no window) at the end, both to tell the window's own overhead from the
+ * renderer's speed on a busy machine.
+ *
  * <pre>DISPLAY=:99 java -cp target/classes:target/test-classes rt.window.WindowLatencyHarness ../shared/reference/*.rts</pre>
  */
 public final class WindowLatencyHarness {
@@ -34,7 +38,7 @@ public final class WindowLatencyHarness {
     public static void main(String[] args) throws Exception {
         System.out.printf("keys pressed %s; %d cores%n", SETTLE ? "when the window is idle" : "while the 4 spp stage renders",
                 Runtime.getRuntime().availableProcessors());
-        System.out.printf("%-26s %28s %28s %s%n", "scene (512x512)", "coarse ms: min/median/max", "full ms: min/median/max", "render alone ms (median)");
+        System.out.printf("%-26s %28s %28s %16s %12s%n", "scene (512x512)", "coarse ms: min/median/max", "full ms: min/median/max", "of it rendering", "render alone");
         int status = 1;
         try {
             for (String a : args) measure(Path.of(a));
@@ -51,12 +55,12 @@ public final class WindowLatencyHarness {
         }
         PrintStream quiet = new PrintStream(java.io.OutputStream.nullOutputStream());
         ViewWindow w = ViewWindow.open(scene, RenderOptions.defaults(), Files.createTempDirectory("rt-latency"), quiet, quiet);
-        BlockingQueue<long[]> shown = new ArrayBlockingQueue<>(64); // generation, full?, nanos, last?
+        BlockingQueue<long[]> shown = new ArrayBlockingQueue<>(64); // generation, full?, nanos, last?, render nanos
         ViewWindow.onEventThread(() -> w.panel().addShownListener(
                 (f, t) -> shown.offer(new long[] {f.generation(), f.stage().fullSize() && f.stage().samples() == 1 ? 1 : 0, t,
-                        f.last() ? 1 : 0})));
+                        f.last() ? 1 : 0, f.renderNanos()})));
         while (!fullShown(w)) Thread.sleep(10); // the listener may come after the first frames
-        List<Double> coarse = new ArrayList<>(), full = new ArrayList<>();
+        List<Double> coarse = new ArrayList<>(), full = new ArrayList<>(), fullRender = new ArrayList<>();
         for (int i = 0; i < WARM_UP + PRESSES; i++) {
             int key = i % 2 == 0 ? KeyEvent.VK_RIGHT : KeyEvent.VK_LEFT;
             long[] sent = new long[2];
@@ -73,6 +77,7 @@ public final class WindowLatencyHarness {
             if (i >= WARM_UP) {
                 coarse.add((first[2] - sent[0]) / 1e6);
                 full.add((f[2] - sent[0]) / 1e6);
+                fullRender.add(f[4] / 1e6);
             }
         }
         ViewWindow.onEventThread(w::close);
@@ -84,8 +89,8 @@ public final class WindowLatencyHarness {
             alone.render(scene.camera(), 512, 512, 1, () -> false, n -> {});
             direct.add((System.nanoTime() - t) / 1e6);
         }
-        System.out.printf(Locale.ROOT, "%-26s %12s %28s %10.1f%n", file.getFileName(), summary(coarse), summary(full),
-                median(direct));
+        System.out.printf(Locale.ROOT, "%-26s %12s %28s %14.1f %12.1f%n", file.getFileName(), summary(coarse), summary(full),
+                median(fullRender), median(direct));
     }
 
     private static boolean fullShown(ViewWindow w) {
