@@ -47,10 +47,7 @@ public final class ViewWindow {
         this.err = err;
         nav = new Navigation(scene.camera(), SceneExtent.defaultStep(scene.camera(), SceneExtent.of(scene)));
         panel = new ViewPanel(o.width(), o.height());
-        progressive = new ProgressiveRenderer(renderer, ProgressiveRenderer.defaultStages(o.samples()),
-                f -> SwingUtilities.invokeLater(() -> {
-                    if (progressive().isCurrent(f)) panel.show(f);
-                }));
+        progressive = new ProgressiveRenderer(renderer, ProgressiveRenderer.defaultStages(o.samples()), this::deliver);
         panel.addShownListener(this::shown);
         window = new JFrame("rt");
         window.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
@@ -110,7 +107,13 @@ public final class ViewWindow {
     Navigation navigation() { return nav; }
     ViewPanel panel() { return panel; }
     JFrame frame() { return window; }
-    private ProgressiveRenderer progressive() { return progressive; }
+
+    /** From a render thread: show the frame, unless a newer view was asked for meanwhile. */
+    private void deliver(Frame f) {
+        SwingUtilities.invokeLater(() -> {
+            if (progressive.isCurrent(f)) panel.show(f);
+        });
+    }
 
     /** Applies a camera change and renders the new view, abandoning the frame in progress. */
     void navigate(Runnable change) {
