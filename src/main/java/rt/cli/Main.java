@@ -55,6 +55,12 @@ public final class Main implements Callable<Integer> {
     @Option(names = "--spp", paramLabel = "N", description = "samples per pixel, stratified over the pixel (default: 1, the reference)")
     private int samples = 1;
 
+    @Option(names = "--adaptive", description = "adaptive anti-aliasing: 1 sample per pixel, more only where the image needs them, --spp at most")
+    private boolean adaptive;
+
+    @Option(names = "--threshold", paramLabel = "T", description = "with --adaptive: refine while a pixel's contrast or error exceeds T of 255 levels (default: ${DEFAULT-VALUE})")
+    private double threshold = RenderOptions.DEFAULT_THRESHOLD;
+
     @Option(names = "--precise", description = "precise mode: renormalised curved-triangle normals, scale-aware shadow rays")
     private boolean precise;
 
@@ -93,6 +99,7 @@ public final class Main implements Callable<Integer> {
     public Integer call() throws IOException {
         if (threads < 1) return usage("--threads must be at least 1");
         if (samples < 1) return usage("--spp must be at least 1");
+        if (!(threshold >= 0) || Double.isInfinite(threshold)) return usage("--threshold must be a number at least 0");
         if (output == null && Terminal.isTerminal(1)) {
             err.println("rt: standard output is a terminal; not writing PNG bytes there.");
             err.println("Redirect it, as in: rt < scene.rts > out.png   (or use -o out.png)");
@@ -116,7 +123,8 @@ public final class Main implements Callable<Integer> {
             return ExitCode.INPUT_REJECTED;
         }
 
-        RenderOptions options = new RenderOptions(size.width(), size.height(), samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads);
+        RenderOptions options = new RenderOptions(size.width(), size.height(), samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads,
+                adaptive, threshold);
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         long renderStart = System.nanoTime();

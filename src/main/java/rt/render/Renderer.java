@@ -49,6 +49,7 @@ public final class Renderer {
      * first. {@code tileDone} is called (from worker threads) with the count of finished tiles.
      */
     public Image render(Camera camera, int width, int height, int samples, BooleanSupplier cancelled, IntConsumer tileDone) {
+        if (options.adaptive()) return renderAdaptive(camera, width, height, samples, cancelled);
         int[] rgb = new int[width * height];
         int tilesX = (width + TILE - 1) / TILE, tilesY = (height + TILE - 1) / TILE, tiles = tilesX * tilesY;
         AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
@@ -90,12 +91,19 @@ public final class Renderer {
         return new Image(width, height, rgb);
     }
 
+    private Image renderAdaptive(Camera camera, int width, int height, int samples, BooleanSupplier cancelled) {
+        AdaptiveSampler sampler = new AdaptiveSampler(data, camera, width, height, samples, options.threshold(), options.threads());
+        Image image = sampler.render(cancelled);
+        if (image != null) lastStats = sampler.stats();
+        return image;
+    }
+
     /** Casts the rays of one pixel and averages them. */
-    private static final class PixelSampler {
+    static final class PixelSampler {
         private final Tracer tracer;
         private final int width, height, samples, cols, rows;
         private final double ex, ey, ez, ux, uy, uz, vx, vy, vz, fx, fy, fz;
-        private final double[] colour = new double[3];
+        final double[] colour = new double[3];
 
         PixelSampler(Camera c, int width, int height, int samples, Tracer tracer) {
             this.tracer = tracer;
@@ -139,7 +147,8 @@ public final class Renderer {
             return (Image.level(r / samples) << 16) | (Image.level(g / samples) << 8) | Image.level(b / samples);
         }
 
-        private void sample(double sx, double sy) {
+        /** The colour of the ray through image position (sx, sy), into {@link #colour}. */
+        void sample(double sx, double sy) {
             double px = sx / width - 0.5;
             double py = -((double) height / width) * (sy / height - 0.5);
             tracer.tracePrimary(ex, ey, ez,
@@ -147,7 +156,7 @@ public final class Renderer {
         }
 
         /** SplitMix64's finaliser: a well-mixed deterministic hash. */
-        private static long mix(long z) {
+        static long mix(long z) {
             z = (z ^ (z >>> 30)) * 0xbf58476d1ce4e5b9L;
             z = (z ^ (z >>> 27)) * 0x94d049bb133111ebL;
             return z ^ (z >>> 31);

@@ -1,0 +1,218 @@
+package rt.render;
+
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.BooleanSupplier;
+import rt.scene.Camera;
+
+/**
+ * Adaptive anti-aliasing: spends rays only where a pixel's colour is uncertain.
+ *
+ * <ol>
+ *   <li>Pass 0 casts the reference ray through every pixel point (so a pixel that is never
+ *       refined is exactly the 1-spp reference).
+ *   <li>After a barrier over the whole image, a pixel still at 1 sample is refined if its
+ *       colour differs from one of its 8 neighbours' current estimates by more than the
+ *       threshold (Mitchell 1987, "Generating antialiased images at low sampling densities",
+ *       contrast test); a refined pixel is refined again while the standard error of its
+ *       mean, s/√n, exceeds the threshold in some channel, or, at 4 samples, while the contrast
+ *       test still fails (4 samples that agree often all miss a thin feature). Every round is followed by a
+ *       barrier, and the decisions are taken on one thread from the finished round's data,
+ *       so the image does not depend on the thread count.
+ *   <li>A pixel at level L has 4^L samples, one in each cell of a 2^L × 2^L grid over the
+ *       pixel's unit square: going to level L+1 keeps each old sample and adds one jittered
+ *       sample in each of the three empty sub-cells of its cell (the level-0 sample is the
+ *       pixel point, the square's centre). The union is stratified at every level, as
+ *       uniform {@code --spp 4^L} is. Levels stop at the largest 4^L ≤ the sample budget.
+ * </ol>
+ *
+ * <p>The iid standard error overstates a stratified estimate's error, so edge pixels tend
+ * to run to the budget; that is the conservative side.
+ */
+final class AdaptiveSampler {
+    /** Pixels a worker takes at a time from a round's work list. */
+    private static final int CHUNK = 64;
+
+    private final SceneData data;
+    private final Camera camera;
+    private final int width, height, maxLevel, threads;
+    private final double threshold;
+    /** Per pixel and channel: Σc and Σc² over its samples, in 8-bit levels (c·255). */
+    private final double[] sum, sumSq;
+    /** Per pixel: the level L (4^L samples taken). */
+    private final byte[] level;
+    private final Tracer[] tracers;
+
+    AdaptiveSampler(SceneData data, Camera camera, int width, int height, int maxSamples, double threshold, int threads) {
+        this.data = data;
+        this.camera = camera;
+        this.width = width;
+        this.height = height;
+        this.threshold = threshold;
+        int l = 0;
+        while (l < 15 && (1L << (2 * (l + 1))) <= maxSamples) l++;
+        this.maxLevel = l;
+        int n = width * height;
+        this.threads = Math.max(1, Math.min(threads, (n + CHUNK - 1) / CHUNK));
+        sum = new double[3 * n];
+        sumSq = new double[3 * n];
+        level = new byte[n];
+        tracers = new Tracer[this.threads];
+        for (int t = 0; t < this.threads; t++) tracers[t] = new Tracer(data);
+    }
+
+    /** Renders the image, or returns null if {@code cancelled} turned true first. */
+    Image render(BooleanSupplier cancelled) {
+        int n = width * height;
+        int[] work = new int[n];
+        for (int p = 0; p < n; p++) work[p] = p;
+        if (!runRound(work, n, true, cancelled)) return null;
+        for (int count; (count = nextRound(work)) > 0; ) {
+            if (!runRound(work, count, false, cancelled)) return null;
+        }
+        int[] rgb = new int[n];
+        for (int p = 0; p < n; p++) {
+            double inv = 1.0 / (1L << (2 * level[p]));
+            rgb[p] = (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
+        }
+        return new Image(width, height, rgb);
+    }
+
+    /** The rays cast so far. */
+    RayStats stats() {
+        RayStats s = new RayStats(0, 0, 0);
+        for (Tracer t : tracers) s = s.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
+        return s;
+    }
+
+    /** Number of samples each pixel got: 4^level (for the benchmark's sample-count figures). */
+    long samplesTaken() {
+        long total = 0;
+        for (byte l : level) total += 1L << (2 * l);
+        return total;
+    }
+
+    /** The mean of 255·c over the samples, per channel, as 8-bit levels rounded like {@link Image#level}. */
+    private static int level(double levels) { return (int) (levels + 0.5); }
+
+    /**
+     * Fills {@code work} with the pixels to refine next, in raster order; returns how many.
+     * Pixel 0-level decisions read the neighbours' estimates as the last round left them.
+     */
+    private int nextRound(int[] work) {
+        int count = 0;
+        for (int y = 0; y < height; y++) {
+            for (int x = 0; x < width; x++) {
+                int p = y * width + x, l = level[p];
+                if (l >= maxLevel) continue;
+                boolean refine = l == 0 ? contrast(x, y) > threshold
+                        : standardError(p) > threshold || (l == 1 && contrast(x, y) > threshold);
+                if (refine) work[count++] = p;
+            }
+        }
+        return count;
+    }
+
+    /** Largest channel difference, in levels, between pixel (x, y) and one of its 8 neighbours' means. */
+    private double contrast(int x, int y) {
+        int p = y * width + x;
+        double worst = 0, own = 1.0 / (1L << (2 * level[p]));
+        for (int qy = Math.max(0, y - 1); qy <= Math.min(height - 1, y + 1); qy++) {
+            for (int qx = Math.max(0, x - 1); qx <= Math.min(width - 1, x + 1); qx++) {
+                int q = qy * width + qx;
+                if (q == p) continue;
+                double inv = 1.0 / (1L << (2 * level[q]));
+                for (int c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(sum[3 * q + c] * inv - sum[3 * p + c] * own));
+            }
+        }
+        return worst;
+    }
+
+    /** Largest channel standard error of the mean, √(s²/n), in levels. */
+    private double standardError(int p) {
+        double n = 1L << (2 * level[p]), worst = 0;
+        for (int c = 0; c < 3; c++) {
+            double s = sum[3 * p + c], variance = (sumSq[3 * p + c] - s * s / n) / (n - 1);
+            worst = Math.max(worst, variance / n);
+        }
+        return Math.sqrt(Math.max(0, worst));
+    }
+
+    /**
+     * Takes every pixel of {@code work[0..count)} to its next level (or, in the first pass,
+     * casts its pixel-point ray), on the worker threads; false if cancelled.
+     */
+    private boolean runRound(int[] work, int count, boolean first, BooleanSupplier cancelled) {
+        AtomicInteger next = new AtomicInteger();
+        int workers = Math.max(1, Math.min(threads, (count + CHUNK - 1) / CHUNK));
+        Thread[] started = new Thread[workers];
+        for (int w = 0; w < workers; w++) {
+            Renderer.PixelSampler sampler = new Renderer.PixelSampler(camera, width, height, 1, tracers[w]);
+            Runnable job = () -> {
+                double[] cell = new double[2];
+                for (int i; (i = next.getAndAdd(CHUNK)) < count && !cancelled.getAsBoolean(); ) {
+                    for (int k = i; k < Math.min(count, i + CHUNK); k++) refine(work[k], first, sampler, cell);
+                }
+            };
+            if (workers == 1) {
+                job.run();
+            } else {
+                started[w] = new Thread(job, "rt-adaptive-" + w);
+                started[w].start();
+            }
+        }
+        for (Thread t : started) {
+            if (t == null) continue;
+            try {
+                t.join();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return false;
+            }
+        }
+        return !cancelled.getAsBoolean();
+    }
+
+    /** Adds the samples that take pixel p from its level L to L+1, or in the first pass its level-0 sample. */
+    private void refine(int p, boolean first, Renderer.PixelSampler sampler, double[] cell) {
+        int x = p % width, y = p / width;
+        if (first) {
+            add(p, sampler, x, y); // the reference ray, exactly as uniform 1 spp casts it
+            return;
+        }
+        int l = level[p] + 1, side = 1 << l;
+        for (int j = 0; j < side; j++) {
+            for (int i = 0; i < side; i++) {
+                if (samplePosition(x, y, l, i, j, cell)) continue; // this sub-cell holds an older sample
+                add(p, sampler, x - 0.5 + cell[0], y - 0.5 + cell[1]);
+            }
+        }
+        level[p] = (byte) l;
+    }
+
+    private void add(int p, Renderer.PixelSampler sampler, double sx, double sy) {
+        sampler.sample(sx, sy);
+        for (int c = 0; c < 3; c++) {
+            double v = 255 * sampler.colour[c];
+            sum[3 * p + c] += v;
+            sumSq[3 * p + c] += v * v;
+        }
+    }
+
+    /**
+     * The position in the pixel's unit square of the sample in cell (i, j) of the 2^l grid,
+     * into {@code out}; true if that sample was inherited from level l − 1 (already cast).
+     */
+    static boolean samplePosition(int x, int y, int l, int i, int j, double[] out) {
+        if (l == 0) {
+            out[0] = out[1] = 0.5;
+            return false;
+        }
+        samplePosition(x, y, l - 1, i >> 1, j >> 1, out);
+        double side = 1 << l;
+        if ((int) (out[0] * side) == i && (int) (out[1] * side) == j) return true;
+        long h = Renderer.PixelSampler.mix(Renderer.PixelSampler.mix(((long) y << 32) ^ x) ^ ((long) l << 48) ^ ((long) j << 24) ^ i);
+        out[0] = (i + (h >>> 40) * 0x1p-24) / side;
+        out[1] = (j + ((h >>> 16) & 0xFFFFFF) * 0x1p-24) / side;
+        return false;
+    }
+}
