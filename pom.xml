@@ -18,6 +18,7 @@
     <assertj.version>3.27.7</assertj.version>
     <picocli.version>4.7.7</picocli.version>
     <jqwik.version>1.9.3</jqwik.version>
+    <xchart.version>3.8.8</xchart.version>
   </properties>
 
   <dependencies>
@@ -36,6 +37,13 @@
       <groupId>org.assertj</groupId>
       <artifactId>assertj-core</artifactId>
       <version>${assertj.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <!-- plots for the accuracy benchmark (src/test/java/rt/bench) only: test scope keeps rt.jar lean -->
+    <dependency>
+      <groupId>org.knowm.xchart</groupId>
+      <artifactId>xchart</artifactId>
+      <version>${xchart.version}</version>
       <scope>test</scope>
     </dependency>
   </dependencies>

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Run time against error of uniform and adaptive anti-aliasing (docs/accuracy.md).
+# Builds rt.jar and the benchmark (src/test/java/rt/bench), then runs it; extra arguments go to
+# the benchmark, e.g. --size 160x160 --repeats 1. Ground truths are cached in bench-out/truth.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mvn -q -B package -DskipTests
+mvn -q -B test-compile dependency:build-classpath -Dmdep.includeScope=test -Dmdep.outputFile=target/bench.classpath
+java -Djava.awt.headless=true -cp "target/classes:target/test-classes:$(cat target/bench.classpath)" \
+  rt.bench.AccuracyBenchmark "$@"
