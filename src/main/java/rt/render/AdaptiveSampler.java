@@ -1,5 +1,6 @@
 package rt.render;
 
+import java.util.Arrays;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import rt.scene.Camera;
@@ -11,11 +12,12 @@ import rt.scene.Camera;
  *   <li>Pass 0 casts the reference ray through every pixel point (so a pixel that is never
  *       refined is exactly the 1-spp reference).
  *   <li>After a barrier over the whole image, a pixel still at 1 sample is refined if its
- *       colour differs from one of its 8 neighbours' current estimates by more than the
- *       threshold (Mitchell 1987, "Generating antialiased images at low sampling densities",
- *       contrast test); a refined pixel is refined again while the standard error of its
- *       mean, s/√n, exceeds the threshold in some channel, or, at 4 samples, while the contrast
- *       test still fails (4 samples that agree often all miss a thin feature). Every round is followed by a
+ *       contrast with its 8 neighbours' current estimates exceeds the threshold (a contrast
+ *       test as in Mitchell 1987, "Generating antialiased images at low sampling densities",
+ *       but on second differences, see {@link #contrast}); a refined pixel is refined again
+ *       while the estimated error of its mean exceeds the threshold in some channel, or, at
+ *       4 samples, while the contrast test still fails (4 samples that agree often all miss
+ *       a thin feature). Every round is followed by a
  *       barrier, and the decisions are taken on one thread from the finished round's data,
  *       so the image does not depend on the thread count.
  *   <li>A pixel at level L has 4^L samples, one in each cell of a 2^L × 2^L grid over the
@@ -25,8 +27,8 @@ import rt.scene.Camera;
  *       uniform {@code --spp 4^L} is. Levels stop at the largest 4^L ≤ the sample budget.
  * </ol>
  *
- * <p>The iid standard error overstates a stratified estimate's error, so edge pixels tend
- * to run to the budget; that is the conservative side.
+ * <p>As neighbours' estimates improve, the contrast test runs again on unrefined pixels,
+ * so refinement spreads along an edge or a thin line that the pixel points missed in part.
  */
 final class AdaptiveSampler {
     /** Pixels a worker takes at a time from a round's work list. */
@@ -63,10 +65,14 @@ final class AdaptiveSampler {
     /** Renders the image, or returns null if {@code cancelled} turned true first. */
     Image render(BooleanSupplier cancelled) {
         int n = width * height;
-        int[] work = new int[n];
+        int[] work = new int[n], next = new int[n], stamp = new int[n];
         for (int p = 0; p < n; p++) work[p] = p;
         if (!runRound(work, n, true, cancelled)) return null;
-        for (int count; (count = nextRound(work)) > 0; ) {
+        int count = n;
+        for (int round = 1; (count = nextRound(work, count, next, stamp, round)) > 0; round++) {
+            int[] t = work;
+            work = next;
+            next = t;
             if (!runRound(work, count, false, cancelled)) return null;
         }
         int[] rgb = new int[n];
@@ -95,46 +101,72 @@ final class AdaptiveSampler {
     private static int level(double levels) { return (int) (levels + 0.5); }
 
     /**
-     * Fills {@code work} with the pixels to refine next, in raster order; returns how many.
-     * Pixel 0-level decisions read the neighbours' estimates as the last round left them.
+     * Fills {@code next} with the pixels to refine in this round, in raster order, and returns
+     * how many. Only the pixels of the last round and their neighbours can have changed their
+     * minds, so only they are asked ({@code stamp} marks those already asked this round).
      */
-    private int nextRound(int[] work) {
+    private int nextRound(int[] last, int lastCount, int[] next, int[] stamp, int round) {
         int count = 0;
-        for (int y = 0; y < height; y++) {
-            for (int x = 0; x < width; x++) {
-                int p = y * width + x, l = level[p];
-                if (l >= maxLevel) continue;
-                boolean refine = l == 0 ? contrast(x, y) > threshold
-                        : standardError(p) > threshold || (l == 1 && contrast(x, y) > threshold);
-                if (refine) work[count++] = p;
+        for (int k = 0; k < lastCount; k++) {
+            int p = last[k], x = p % width, y = p / width;
+            for (int qy = Math.max(0, y - 1); qy <= Math.min(height - 1, y + 1); qy++) {
+                for (int qx = Math.max(0, x - 1); qx <= Math.min(width - 1, x + 1); qx++) {
+                    int q = qy * width + qx;
+                    if (stamp[q] == round) continue;
+                    stamp[q] = round;
+                    if (wantsMore(q, qx, qy)) next[count++] = q;
+                }
             }
         }
+        Arrays.sort(next, 0, count);
         return count;
     }
 
-    /** Largest channel difference, in levels, between pixel (x, y) and one of its 8 neighbours' means. */
+    /** Whether pixel p = (x, y) needs its next level. */
+    private boolean wantsMore(int p, int x, int y) {
+        int l = level[p];
+        if (l >= maxLevel) return false;
+        return l == 0 ? contrast(x, y) > threshold : standardError(p) > threshold || (l == 1 && contrast(x, y) > threshold);
+    }
+
+    /**
+     * Contrast of pixel (x, y) in levels: the largest, over channels and the 4 lines through
+     * it (row, column, diagonals), of |c − (c_a + c_b)/2|, the deviation from the straight
+     * line through its two neighbours a, b (half the difference where one is off the image).
+     * A second difference, so a smooth gradient does not count and a step or a line does.
+     */
     private double contrast(int x, int y) {
         int p = y * width + x;
-        double worst = 0, own = 1.0 / (1L << (2 * level[p]));
-        for (int qy = Math.max(0, y - 1); qy <= Math.min(height - 1, y + 1); qy++) {
-            for (int qx = Math.max(0, x - 1); qx <= Math.min(width - 1, x + 1); qx++) {
-                int q = qy * width + qx;
-                if (q == p) continue;
-                double inv = 1.0 / (1L << (2 * level[q]));
-                for (int c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(sum[3 * q + c] * inv - sum[3 * p + c] * own));
+        double worst = 0;
+        for (int d = 0; d < 4; d++) {
+            int dx = d == 1 ? 0 : 1, dy = d == 0 ? 0 : d == 3 ? -1 : 1;
+            int a = index(x - dx, y - dy), b = index(x + dx, y + dy);
+            if (a < 0 && b < 0) continue;
+            for (int c = 0; c < 3; c++) {
+                double ca = a < 0 ? mean(b, c) : mean(a, c), cb = b < 0 ? ca : mean(b, c);
+                worst = Math.max(worst, Math.abs(mean(p, c) - (ca + cb) / 2));
             }
         }
         return worst;
     }
 
-    /** Largest channel standard error of the mean, √(s²/n), in levels. */
+    private int index(int x, int y) { return x < 0 || y < 0 || x >= width || y >= height ? -1 : y * width + x; }
+
+    private double mean(int p, int c) { return sum[3 * p + c] / (1L << (2 * level[p])); }
+
+    /**
+     * Estimated error of the pixel's mean, in levels: the largest channel's iid standard error
+     * √(s²/n) times n^(−1/4). Stratifying n samples over a pixel cut by an edge leaves about √n
+     * of its cells straddling the edge, so the estimator's variance falls as n^(−3/2), not n^(−1)
+     * (Mitchell 1996, "Consequences of stratified sampling in graphics").
+     */
     private double standardError(int p) {
         double n = 1L << (2 * level[p]), worst = 0;
         for (int c = 0; c < 3; c++) {
             double s = sum[3 * p + c], variance = (sumSq[3 * p + c] - s * s / n) / (n - 1);
             worst = Math.max(worst, variance / n);
         }
-        return Math.sqrt(Math.max(0, worst));
+        return Math.sqrt(Math.max(0, worst) / Math.sqrt(n));
     }
 
     /**

@@ -30,7 +30,8 @@ import rt.scene.Scene;
  * <p>Arguments (all optional): {@code --size WxH} (default 128x128), {@code --repeats N}
  * in-process renders per setting, best kept (default 3), {@code --out DIR} (bench-out),
  * {@code --docs DIR} (docs: gets accuracy.csv and images/accuracy-*.png), {@code --jar FILE}
- * (target/rt.jar) for the whole-process timings, {@code --reference DIR} (../shared/reference).
+ * (target/rt.jar) for the whole-process timings, {@code --reference DIR} (../shared/reference),
+ * {@code --scenes A,B} (all).
  */
 public final class AccuracyBenchmark {
     static final int TRUTH_SPP = 1024;
@@ -57,11 +58,11 @@ public final class AccuracyBenchmark {
             new Setting("adaptive 64 T1", 64, true, 1));
 
     /** One measured render. */
-    record Row(String scene, Setting setting, double renderMs, double processMs, double samplesPerPixel, ImageError error) {}
+    record Row(String scene, Setting setting, double wallMs, double renderMs, double processMs, double samplesPerPixel, double megaRays, ImageError error) {}
 
     public static void main(String[] args) throws Exception {
         Map<String, String> opt = new LinkedHashMap<>(Map.of("--size", "128x128", "--repeats", "3", "--out", "bench-out",
-                "--docs", "docs", "--jar", "target/rt.jar", "--reference", "../shared/reference"));
+                "--docs", "docs", "--jar", "target/rt.jar", "--reference", "../shared/reference", "--scenes", "all"));
         for (int i = 0; i + 1 < args.length; i += 2) {
             if (!opt.containsKey(args[i])) throw new IllegalArgumentException("unknown option " + args[i]);
             opt.put(args[i], args[i + 1]);
@@ -73,9 +74,15 @@ public final class AccuracyBenchmark {
         Files.createDirectories(out.resolve("truth"));
 
         Map<String, Path> suite = suite(Path.of(opt.get("--reference")), out.resolve("scenes"));
+        if (!opt.get("--scenes").equals("all")) suite.keySet().retainAll(List.of(opt.get("--scenes").split(",")));
         int threads = Runtime.getRuntime().availableProcessors();
-        System.out.printf(Locale.ROOT, "accuracy benchmark: %d scenes at %dx%d, %d threads, truth %d spp, best of %d in-process renders%n",
+        java.lang.management.ThreadMXBean cpu = java.lang.management.ManagementFactory.getThreadMXBean();
+        System.out.printf(Locale.ROOT, "accuracy benchmark: %d scenes at %dx%d, %d threads, truth %d spp, %n"
+                + "render: in-process wall ms, best of >= %d runs, all threads; cpu: CPU ms of a 1-thread render, best of >= %<d"
+                + " (more runs, up to 20, for short renders); process: wall ms of java -jar rt.jar, one run%n",
                 suite.size(), w, h, threads, TRUTH_SPP, repeats);
+        System.out.printf("%-20s %-15s %8s %8s %8s %7s %7s %8s %4s %7s%n", "scene", "setting", "render", "cpu", "process",
+                "spp", "Mrays", "RMSE", "max", "%>1");
         long start = System.nanoTime();
         List<Row> rows = new ArrayList<>();
         for (Map.Entry<String, Path> e : suite.entrySet()) {
@@ -85,17 +92,33 @@ public final class AccuracyBenchmark {
             RenderOptions base = new RenderOptions(w, h, 1, Mode.REFERENCE, threads);
             Image truth = truth(scene, text, base, out.resolve("truth"), name);
             for (Setting s : SETTINGS) {
-                Renderer r = new Renderer(scene, s.apply(base));
+                // CPU time of a 1-thread render (the calling thread renders it), immune to other users of the machine
+                Renderer single = new Renderer(scene, s.apply(base).withThreads(1));
+                double bestCpu = Double.POSITIVE_INFINITY, total = 0;
                 Image img = null;
-                double best = Double.POSITIVE_INFINITY;
-                for (int k = 0; k < repeats; k++) {
-                    long t0 = System.nanoTime();
-                    img = r.render(scene.camera());
-                    best = Math.min(best, (System.nanoTime() - t0) / 1e6);
+                for (int k = 0; k < 20 && (k < repeats || total < 1000); k++) {
+                    long c0 = cpu.getCurrentThreadCpuTime(), t0 = System.nanoTime();
+                    img = single.render(scene.camera());
+                    bestCpu = Math.min(bestCpu, (cpu.getCurrentThreadCpuTime() - c0) / 1e6);
+                    total += (System.nanoTime() - t0) / 1e6;
                 }
-                double spp = (double) r.lastStats().primary() / (w * h);
+                // wall time with all threads, best of a few
+                Renderer r = new Renderer(scene, s.apply(base));
+                double best = Double.POSITIVE_INFINITY;
+                total = 0;
+                for (int k = 0; k < 20 && (k < repeats || total < 500); k++) {
+                    long t0 = System.nanoTime();
+                    Image again = r.render(scene.camera());
+                    double ms = (System.nanoTime() - t0) / 1e6;
+                    best = Math.min(best, ms);
+                    total += ms;
+                    if (!java.util.Arrays.equals(again.rgb(), img.rgb())) {
+                        throw new IllegalStateException(name + " " + s.name() + ": " + threads + " threads and 1 thread render differently");
+                    }
+                }
+                double spp = (double) r.lastStats().primary() / (w * h), rays = r.lastStats().total() / 1e6;
                 double processMs = wholeProcess(jar, e.getValue(), w, h, s, img, out.resolve("process.png"));
-                Row row = new Row(name, s, best, processMs, spp, ImageError.of(img, truth));
+                Row row = new Row(name, s, best, bestCpu, processMs, spp, rays, ImageError.of(img, truth));
                 rows.add(row);
                 System.out.println(format(row));
                 if (name.equals("3s-with-checks") && (s.name().equals("uniform 1") || s.name().equals("adaptive 64 T2"))) {
@@ -177,18 +200,19 @@ public final class AccuracyBenchmark {
     }
 
     static String format(Row r) {
-        return String.format(Locale.ROOT, "%-24s %-15s %9.1f ms %9.1f ms %6.2f spp  RMSE %6.3f  max %3d  >1: %6.2f%%",
-                r.scene(), r.setting().name(), r.renderMs(), r.processMs(), r.samplesPerPixel(), r.error().rmse(),
+        return String.format(Locale.ROOT, "%-20s %-15s %8.1f %8.1f %8.1f %7.2f %7.2f %8.3f %4d %7.2f",
+                r.scene(), r.setting().name(), r.wallMs(), r.renderMs(), r.processMs(), r.samplesPerPixel(), r.megaRays(), r.error().rmse(),
                 r.error().largest(), r.error().percentOver1());
     }
 
     static void writeCsv(List<Row> rows, Path csv, int w, int h) throws IOException {
         try (PrintStream p = new PrintStream(Files.newOutputStream(csv), true, StandardCharsets.UTF_8)) {
-            p.println("scene,size,setting,max_spp,adaptive,threshold,render_ms_best,process_ms,mean_spp,rmse_levels,max_diff_levels,pct_over_1_level");
+            p.println("scene,size,setting,max_spp,adaptive,threshold,render_wall_ms_best_2threads,render_cpu_ms_best_1thread,process_ms,mean_spp,mrays,rmse_levels,max_diff_levels,pct_over_1_level");
             for (Row r : rows) {
-                p.printf(Locale.ROOT, "%s,%dx%d,%s,%d,%b,%s,%.2f,%.1f,%.3f,%.4f,%d,%.3f%n", r.scene(), w, h, r.setting().name(),
+                p.printf(Locale.ROOT, "%s,%dx%d,%s,%d,%b,%s,%.2f,%.2f,%.1f,%.3f,%.4f,%.4f,%d,%.3f%n", r.scene(), w, h, r.setting().name(),
                         r.setting().spp(), r.setting().adaptive(), r.setting().adaptive() ? fmt(r.setting().threshold()) : "",
-                        r.renderMs(), r.processMs(), r.samplesPerPixel(), r.error().rmse(), r.error().largest(), r.error().percentOver1());
+                        r.wallMs(), r.renderMs(), r.processMs(), r.samplesPerPixel(), r.megaRays(), r.error().rmse(), r.error().largest(),
+                        r.error().percentOver1());
             }
         }
     }

@@ -17,7 +17,7 @@ final class AccuracyPlot {
     static void draw(String scene, int w, int h, List<Row> rows, Path png) throws IOException {
         XYChart chart = new XYChartBuilder().width(640).height(420)
                 .title(scene + " (" + w + "x" + h + "): error against render time")
-                .xAxisTitle("render time, ms (best of in-process runs)").yAxisTitle("RMSE vs 1024 spp, 8-bit levels").build();
+                .xAxisTitle("render time: CPU ms of a 1-thread render (best of runs)").yAxisTitle("RMSE vs 1024 spp, 8-bit levels").build();
         chart.getStyler().setXAxisLogarithmic(true);
         chart.getStyler().setYAxisLogarithmic(true);
         chart.getStyler().setChartBackgroundColor(java.awt.Color.WHITE);
