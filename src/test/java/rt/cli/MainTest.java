@@ -37,6 +37,33 @@ class MainTest {
     }
 
     @Test
+    void adaptiveSamplingSmoothsAnEdgeThatOneSampleLeavesHard() throws IOException {
+        Path hard = tmp.resolve("hard.png"), soft = tmp.resolve("soft.png");
+        String sphere = scene("se x x x 0 1\nam 1 1 1\nvv 0 0 -5 1 0 0\nss 0\n").toString();
+        assertThat(run("--size", "32x32", "-o", hard.toString(), sphere)).isZero();
+        assertThat(run("--size", "32x32", "--spp", "16", "--adaptive", "--threshold", "1", "-o", soft.toString(), sphere)).isZero();
+        var a = ImageIO.read(hard.toFile());
+        var b = ImageIO.read(soft.toFile());
+        int partial = 0;
+        for (int y = 0; y < 32; y++) {
+            for (int x = 0; x < 32; x++) {
+                int v = b.getRGB(x, y) & 0xff;
+                assertThat(a.getRGB(x, y) & 0xff).isIn(0, 255);
+                if (v > 0 && v < 255) partial++;
+            }
+        }
+        assertThat(partial).as("grey pixels on the silhouette").isGreaterThan(10);
+        assertThat(err.toString()).isEmpty();
+    }
+
+    @Test
+    void aNegativeThresholdIsAUsageError() throws IOException {
+        assertThat(run("--adaptive", "--threshold", "-1", "-o", tmp.resolve("x.png").toString(), scene("ss 0\n").toString()))
+                .isEqualTo(ExitCode.USAGE);
+        assertThat(err.toString()).contains("--threshold must be a number at least 0");
+    }
+
+    @Test
     void filesAreReadAsOneConcatenatedInput() throws IOException {
         Path out = tmp.resolve("out.png");
         Path a = scene("vv 0 0 -5 1 0 0\n"), b = scene("ss 0\nnonsense\n");
