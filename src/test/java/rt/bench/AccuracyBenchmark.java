@@ -78,10 +78,10 @@ public final class AccuracyBenchmark {
         int threads = Runtime.getRuntime().availableProcessors();
         java.lang.management.ThreadMXBean cpu = java.lang.management.ManagementFactory.getThreadMXBean();
         System.out.printf(Locale.ROOT, "accuracy benchmark: %d scenes at %dx%d, %d threads, truth %d spp, %n"
-                + "render: in-process wall ms, best of >= %d runs, all threads; cpu: CPU ms of a 1-thread render, best of >= %<d"
-                + " (more runs, up to 20, for short renders); process: wall ms of java -jar rt.jar, one run%n",
+                + "cpu: CPU ms of a 1-thread render, best of >= %d runs (more, up to 20, until 1.5 s in all); render: in-process"
+                + " wall ms with all threads, best of >= 2 runs (up to 20, until 0.3 s); process: wall ms of java -jar rt.jar, one run%n",
                 suite.size(), w, h, threads, TRUTH_SPP, repeats);
-        System.out.printf("%-20s %-15s %8s %8s %8s %7s %7s %8s %4s %7s%n", "scene", "setting", "render", "cpu", "process",
+        System.out.printf("%-20s %-15s %8s %8s %8s %7s %7s %8s %4s %7s%n", "scene", "setting", "wall", "cpu", "process",
                 "spp", "Mrays", "RMSE", "max", "%>1");
         long start = System.nanoTime();
         List<Row> rows = new ArrayList<>();
@@ -96,7 +96,7 @@ public final class AccuracyBenchmark {
                 Renderer single = new Renderer(scene, s.apply(base).withThreads(1));
                 double bestCpu = Double.POSITIVE_INFINITY, total = 0;
                 Image img = null;
-                for (int k = 0; k < 20 && (k < repeats || total < 1000); k++) {
+                for (int k = 0; k < 20 && (k < repeats || total < 1500); k++) {
                     long c0 = cpu.getCurrentThreadCpuTime(), t0 = System.nanoTime();
                     img = single.render(scene.camera());
                     bestCpu = Math.min(bestCpu, (cpu.getCurrentThreadCpuTime() - c0) / 1e6);
@@ -106,7 +106,7 @@ public final class AccuracyBenchmark {
                 Renderer r = new Renderer(scene, s.apply(base));
                 double best = Double.POSITIVE_INFINITY;
                 total = 0;
-                for (int k = 0; k < 20 && (k < repeats || total < 500); k++) {
+                for (int k = 0; k < 20 && (k < 2 || total < 300); k++) {
                     long t0 = System.nanoTime();
                     Image again = r.render(scene.camera());
                     double ms = (System.nanoTime() - t0) / 1e6;

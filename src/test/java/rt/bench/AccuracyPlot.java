@@ -7,6 +7,7 @@ import org.knowm.xchart.BitmapEncoder;
 import org.knowm.xchart.XYChart;
 import org.knowm.xchart.XYChartBuilder;
 import org.knowm.xchart.XYSeries;
+import org.knowm.xchart.style.Styler;
 import org.knowm.xchart.style.markers.SeriesMarkers;
 import rt.bench.AccuracyBenchmark.Row;
 
@@ -22,6 +23,7 @@ final class AccuracyPlot {
         chart.getStyler().setYAxisLogarithmic(true);
         chart.getStyler().setChartBackgroundColor(java.awt.Color.WHITE);
         chart.getStyler().setToolTipsEnabled(false);
+        chart.getStyler().setLegendPosition(Styler.LegendPosition.InsideSW);
         chart.getStyler().setXAxisDecimalPattern("#,##0.#");
         chart.getStyler().setYAxisDecimalPattern("#,##0.##");
         series(chart, "uniform 1/4/16/64 spp", rows.stream().filter(r -> !r.setting().adaptive()).toList(), SeriesMarkers.CIRCLE);
