@@ -53,7 +53,8 @@ public final class AccuracyBenchmark {
     static final List<Setting> SETTINGS = List.of(
             new Setting("uniform 1", 1, false, 0), new Setting("uniform 4", 4, false, 0),
             new Setting("uniform 16", 16, false, 0), new Setting("uniform 64", 64, false, 0),
-            new Setting("adaptive 16 T2", 16, true, 2), new Setting("adaptive 64 T8", 64, true, 8),
+            new Setting("adaptive 16 T2", 16, true, 2), new Setting("adaptive 64 T16", 64, true, 16),
+            new Setting("adaptive 64 T8", 64, true, 8),
             new Setting("adaptive 64 T4", 64, true, 4), new Setting("adaptive 64 T2", 64, true, 2),
             new Setting("adaptive 64 T1", 64, true, 1));
 

@@ -27,7 +27,7 @@ final class AccuracyPlot {
         chart.getStyler().setXAxisDecimalPattern("#,##0.#");
         chart.getStyler().setYAxisDecimalPattern("#,##0.##");
         series(chart, "uniform 1/4/16/64 spp", rows.stream().filter(r -> !r.setting().adaptive()).toList(), SeriesMarkers.CIRCLE);
-        series(chart, "adaptive max 64, T = 8/4/2/1", rows.stream()
+        series(chart, "adaptive max 64, T = 16/8/4/2/1", rows.stream()
                 .filter(r -> r.setting().adaptive() && r.setting().spp() == 64).toList(), SeriesMarkers.DIAMOND);
         series(chart, "adaptive max 16, T = 2", rows.stream()
                 .filter(r -> r.setting().adaptive() && r.setting().spp() == 16).toList(), SeriesMarkers.SQUARE);
