@@ -17,9 +17,9 @@ import rt.scene.Camera;
  *       but on second differences, see {@link #contrast}); a refined pixel is refined again
  *       while the estimated error of its mean exceeds the threshold in some channel, or, at
  *       4 samples, while the contrast test still fails (4 samples that agree often all miss
- *       a thin feature). Every round is followed by a
- *       barrier, and the decisions are taken on one thread from the finished round's data,
- *       so the image does not depend on the thread count.
+ *       a thin feature). Every round is followed by a barrier, and the decisions are taken
+ *       on one thread from the finished round's data, so the image does not depend on the
+ *       thread count.
  *   <li>A pixel at level L has 4^L samples, one in each cell of a 2^L × 2^L grid over the
  *       pixel's unit square: going to level L+1 keeps each old sample and adds one jittered
  *       sample in each of the three empty sub-cells of its cell (the level-0 sample is the
@@ -29,12 +29,12 @@ import rt.scene.Camera;
  *
  * <p>As neighbours' estimates improve, the contrast test runs again on unrefined pixels,
  * so refinement spreads along an edge or a thin line that the pixel points missed in part.
+ * Memory: about 65 bytes per pixel (sums, squares, level, work lists, the image).
  */
 final class AdaptiveSampler {
     /** Pixels a worker takes at a time from a round's work list. */
     private static final int CHUNK = 64;
 
-    private final SceneData data;
     private final Camera camera;
     private final int width, height, maxLevel, threads;
     private final double threshold;
@@ -45,7 +45,6 @@ final class AdaptiveSampler {
     private final Tracer[] tracers;
 
     AdaptiveSampler(SceneData data, Camera camera, int width, int height, int maxSamples, double threshold, int threads) {
-        this.data = data;
         this.camera = camera;
         this.width = width;
         this.height = height;
@@ -88,13 +87,6 @@ final class AdaptiveSampler {
         RayStats s = new RayStats(0, 0, 0);
         for (Tracer t : tracers) s = s.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
         return s;
-    }
-
-    /** Number of samples each pixel got: 4^level (for the benchmark's sample-count figures). */
-    long samplesTaken() {
-        long total = 0;
-        for (byte l : level) total += 1L << (2 * l);
-        return total;
     }
 
     /** The mean of 255·c over the samples, per channel, as 8-bit levels rounded like {@link Image#level}. */
