@@ -1,0 +1,242 @@
+package rt.render;
+
+import java.util.Arrays;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.BooleanSupplier;
+import rt.scene.Camera;
+
+/**
+ * Adaptive anti-aliasing: spends rays only where a pixel's colour is uncertain.
+ *
+ * <ol>
+ *   <li>Pass 0 casts the reference ray through every pixel point (so a pixel that is never
+ *       refined is exactly the 1-spp reference).
+ *   <li>After a barrier over the whole image, a pixel still at 1 sample is refined if its
+ *       contrast with its 8 neighbours' current estimates exceeds the threshold (a contrast
+ *       test as in Mitchell 1987, "Generating antialiased images at low sampling densities",
+ *       but on second differences, see {@link #contrast}); a refined pixel is refined again
+ *       while the estimated error of its mean exceeds the threshold in some channel, or, at
+ *       4 samples, while the contrast test still fails (4 samples that agree often all miss
+ *       a thin feature). Every round is followed by a barrier, and the decisions are taken
+ *       on one thread from the finished round's data, so the image does not depend on the
+ *       thread count.
+ *   <li>A pixel at level L has 4^L samples, one in each cell of a 2^L × 2^L grid over the
+ *       pixel's unit square: going to level L+1 keeps each old sample and adds one jittered
+ *       sample in each of the three empty sub-cells of its cell (the level-0 sample is the
+ *       pixel point, the square's centre). The union is stratified at every level, as
+ *       uniform {@code --spp 4^L} is. Levels stop at the largest 4^L ≤ the sample budget.
+ * </ol>
+ *
+ * <p>As neighbours' estimates improve, the contrast test runs again on unrefined pixels,
+ * so refinement spreads along an edge or a thin line that the pixel points missed in part.
+ * Memory: about 65 bytes per pixel (sums, squares, level, work lists, the image).
+ */
+final class AdaptiveSampler {
+    /** Pixels a worker takes at a time from a round's work list. */
+    private static final int CHUNK = 64;
+
+    private final Camera camera;
+    private final int width, height, maxLevel, threads;
+    private final double threshold;
+    /** Per pixel and channel: Σc and Σc² over its samples, in 8-bit levels (c·255). */
+    private final double[] sum, sumSq;
+    /** Per pixel: the level L (4^L samples taken). */
+    private final byte[] level;
+    private final Tracer[] tracers;
+
+    AdaptiveSampler(SceneData data, Camera camera, int width, int height, int maxSamples, double threshold, int threads) {
+        this.camera = camera;
+        this.width = width;
+        this.height = height;
+        this.threshold = threshold;
+        int l = 0;
+        while (l < 15 && (1L << (2 * (l + 1))) <= maxSamples) l++;
+        this.maxLevel = l;
+        int n = width * height;
+        this.threads = Math.max(1, Math.min(threads, (n + CHUNK - 1) / CHUNK));
+        sum = new double[3 * n];
+        sumSq = new double[3 * n];
+        level = new byte[n];
+        tracers = new Tracer[this.threads];
+        for (int t = 0; t < this.threads; t++) tracers[t] = new Tracer(data);
+    }
+
+    /** Renders the image, or returns null if {@code cancelled} turned true first. */
+    Image render(BooleanSupplier cancelled) {
+        int n = width * height;
+        int[] work = new int[n], next = new int[n], stamp = new int[n];
+        for (int p = 0; p < n; p++) work[p] = p;
+        if (!runRound(work, n, true, cancelled)) return null;
+        int count = n;
+        for (int round = 1; (count = nextRound(work, count, next, stamp, round)) > 0; round++) {
+            int[] t = work;
+            work = next;
+            next = t;
+            if (!runRound(work, count, false, cancelled)) return null;
+        }
+        int[] rgb = new int[n];
+        for (int p = 0; p < n; p++) {
+            double inv = 1.0 / (1L << (2 * level[p]));
+            rgb[p] = (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
+        }
+        return new Image(width, height, rgb);
+    }
+
+    /** The rays cast so far. */
+    RayStats stats() {
+        RayStats s = new RayStats(0, 0, 0);
+        for (Tracer t : tracers) s = s.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
+        return s;
+    }
+
+    /** The mean of 255·c over the samples, per channel, as 8-bit levels rounded like {@link Image#level}. */
+    private static int level(double levels) { return (int) (levels + 0.5); }
+
+    /**
+     * Fills {@code next} with the pixels to refine in this round, in raster order, and returns
+     * how many. Only the pixels of the last round and their neighbours can have changed their
+     * minds, so only they are asked ({@code stamp} marks those already asked this round).
+     */
+    private int nextRound(int[] last, int lastCount, int[] next, int[] stamp, int round) {
+        int count = 0;
+        for (int k = 0; k < lastCount; k++) {
+            int p = last[k], x = p % width, y = p / width;
+            for (int qy = Math.max(0, y - 1); qy <= Math.min(height - 1, y + 1); qy++) {
+                for (int qx = Math.max(0, x - 1); qx <= Math.min(width - 1, x + 1); qx++) {
+                    int q = qy * width + qx;
+                    if (stamp[q] == round) continue;
+                    stamp[q] = round;
+                    if (wantsMore(q, qx, qy)) next[count++] = q;
+                }
+            }
+        }
+        Arrays.sort(next, 0, count);
+        return count;
+    }
+
+    /** Whether pixel p = (x, y) needs its next level. */
+    private boolean wantsMore(int p, int x, int y) {
+        int l = level[p];
+        if (l >= maxLevel) return false;
+        return l == 0 ? contrast(x, y) > threshold : standardError(p) > threshold || (l == 1 && contrast(x, y) > threshold);
+    }
+
+    /**
+     * Contrast of pixel (x, y) in levels: the largest, over channels and the 4 lines through
+     * it (row, column, diagonals), of |c − (c_a + c_b)/2|, the deviation from the straight
+     * line through its two neighbours a, b (half the difference where one is off the image).
+     * A second difference, so a smooth gradient does not count and a step or a line does.
+     */
+    private double contrast(int x, int y) {
+        int p = y * width + x;
+        double worst = 0;
+        for (int d = 0; d < 4; d++) {
+            int dx = d == 1 ? 0 : 1, dy = d == 0 ? 0 : d == 3 ? -1 : 1;
+            int a = index(x - dx, y - dy), b = index(x + dx, y + dy);
+            if (a < 0 && b < 0) continue;
+            for (int c = 0; c < 3; c++) {
+                double ca = a < 0 ? mean(b, c) : mean(a, c), cb = b < 0 ? ca : mean(b, c);
+                worst = Math.max(worst, Math.abs(mean(p, c) - (ca + cb) / 2));
+            }
+        }
+        return worst;
+    }
+
+    private int index(int x, int y) { return x < 0 || y < 0 || x >= width || y >= height ? -1 : y * width + x; }
+
+    private double mean(int p, int c) { return sum[3 * p + c] / (1L << (2 * level[p])); }
+
+    /**
+     * Estimated error of the pixel's mean, in levels: the largest channel's iid standard error
+     * √(s²/n) times n^(−1/4). Stratifying n samples over a pixel cut by an edge leaves about √n
+     * of its cells straddling the edge, so the estimator's variance falls as n^(−3/2), not n^(−1)
+     * (Mitchell 1996, "Consequences of stratified sampling in graphics").
+     */
+    private double standardError(int p) {
+        double n = 1L << (2 * level[p]), worst = 0;
+        for (int c = 0; c < 3; c++) {
+            double s = sum[3 * p + c], variance = (sumSq[3 * p + c] - s * s / n) / (n - 1);
+            worst = Math.max(worst, variance / n);
+        }
+        return Math.sqrt(Math.max(0, worst) / Math.sqrt(n));
+    }
+
+    /**
+     * Takes every pixel of {@code work[0..count)} to its next level (or, in the first pass,
+     * casts its pixel-point ray), on the worker threads; false if cancelled.
+     */
+    private boolean runRound(int[] work, int count, boolean first, BooleanSupplier cancelled) {
+        AtomicInteger next = new AtomicInteger();
+        int workers = Math.max(1, Math.min(threads, (count + CHUNK - 1) / CHUNK));
+        Thread[] started = new Thread[workers];
+        for (int w = 0; w < workers; w++) {
+            Renderer.PixelSampler sampler = new Renderer.PixelSampler(camera, width, height, 1, tracers[w]);
+            Runnable job = () -> {
+                double[] cell = new double[2];
+                for (int i; (i = next.getAndAdd(CHUNK)) < count && !cancelled.getAsBoolean(); ) {
+                    for (int k = i; k < Math.min(count, i + CHUNK); k++) refine(work[k], first, sampler, cell);
+                }
+            };
+            if (workers == 1) {
+                job.run();
+            } else {
+                started[w] = new Thread(job, "rt-adaptive-" + w);
+                started[w].start();
+            }
+        }
+        for (Thread t : started) {
+            if (t == null) continue;
+            try {
+                t.join();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return false;
+            }
+        }
+        return !cancelled.getAsBoolean();
+    }
+
+    /** Adds the samples that take pixel p from its level L to L+1, or in the first pass its level-0 sample. */
+    private void refine(int p, boolean first, Renderer.PixelSampler sampler, double[] cell) {
+        int x = p % width, y = p / width;
+        if (first) {
+            add(p, sampler, x, y); // the reference ray, exactly as uniform 1 spp casts it
+            return;
+        }
+        int l = level[p] + 1, side = 1 << l;
+        for (int j = 0; j < side; j++) {
+            for (int i = 0; i < side; i++) {
+                if (samplePosition(x, y, l, i, j, cell)) continue; // this sub-cell holds an older sample
+                add(p, sampler, x - 0.5 + cell[0], y - 0.5 + cell[1]);
+            }
+        }
+        level[p] = (byte) l;
+    }
+
+    private void add(int p, Renderer.PixelSampler sampler, double sx, double sy) {
+        sampler.sample(sx, sy);
+        for (int c = 0; c < 3; c++) {
+            double v = 255 * sampler.colour[c];
+            sum[3 * p + c] += v;
+            sumSq[3 * p + c] += v * v;
+        }
+    }
+
+    /**
+     * The position in the pixel's unit square of the sample in cell (i, j) of the 2^l grid,
+     * into {@code out}; true if that sample was inherited from level l − 1 (already cast).
+     */
+    static boolean samplePosition(int x, int y, int l, int i, int j, double[] out) {
+        if (l == 0) {
+            out[0] = out[1] = 0.5;
+            return false;
+        }
+        samplePosition(x, y, l - 1, i >> 1, j >> 1, out);
+        double side = 1 << l;
+        if ((int) (out[0] * side) == i && (int) (out[1] * side) == j) return true;
+        long h = Renderer.PixelSampler.mix(Renderer.PixelSampler.mix(((long) y << 32) ^ x) ^ ((long) l << 48) ^ ((long) j << 24) ^ i);
+        out[0] = (i + (h >>> 40) * 0x1p-24) / side;
+        out[1] = (j + ((h >>> 16) & 0xFFFFFF) * 0x1p-24) / side;
+        return false;
+    }
+}
