@@ -24,6 +24,8 @@ final class Tracer {
     private final Intersector isect;
     private final Hit hit = new Hit();
     long primaryRays, shadowRays, reflectionRays;
+    /** Colours that were NaN or infinite before clamping: always 0 unless a bug (RTS-SPEC §5; read by tests). */
+    long nonFiniteColours;
 
     Tracer(SceneData s) {
         this.s = s;
@@ -183,6 +185,7 @@ final class Tracer {
             gr += ksg * out[1];
             b += ksb * out[2];
         }
+        if (!Double.isFinite(r + gr + b)) nonFiniteColours++;
         out[0] = clamp(r);
         out[1] = clamp(gr);
         out[2] = clamp(b);
