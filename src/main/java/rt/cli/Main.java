@@ -84,7 +84,16 @@ public final class Main implements Callable<Integer> {
             err.println("Try 'rt --help' for the options.");
             return ExitCode.USAGE;
         });
-        return cl.execute(args);
+        try {
+            return cl.execute(args);
+        } catch (OutOfMemoryError e) { // picocli hands on Errors; no stack trace reaches the user
+            err.println("rt: out of memory: the scene needs more than the " + (Runtime.getRuntime().maxMemory() >> 20)
+                    + " MB Java was given (run java -Xmx...)");
+            return ExitCode.INTERNAL;
+        } catch (StackOverflowError e) {
+            err.println("rt: internal error: " + e + " (please report it, with the scene)");
+            return ExitCode.INTERNAL;
+        }
     }
 
     @Override

@@ -41,7 +41,19 @@ final class SceneResolver {
     private final List<CameraRef> cameraRefs;
     private final Settings settings;
 
-    private final Map<ModelDefinition, Group> built = new IdentityHashMap<>();
+    /**
+     * Hostile-input bounds: models nest at most this deep (so resolving and expanding them
+     * cannot overflow the stack), and a scene places at most this many surfaces once every
+     * instance is expanded (k models that each instance the previous one twice would
+     * otherwise place 2^k copies from a few lines).
+     */
+    static final int MAX_NESTING = 1000;
+    static final long MAX_PLACED_SURFACES = 1L << 24;
+
+    /** A resolved model: its group, how deep instances nest in it, and how many surfaces it places. */
+    private record Built(Group group, int height, long placed) {}
+
+    private final Map<ModelDefinition, Built> built = new IdentityHashMap<>();
     private final Map<ModelDefinition, Boolean> building = new IdentityHashMap<>();
 
     SceneResolver(Diagnostics diagnostics, Vertices vertices, ModelDefinition topLevel, List<ModelDefinition> allModels,
@@ -64,12 +76,18 @@ final class SceneResolver {
     }
 
     private Group group(ModelDefinition def) {
-        Group done = built.get(def);
+        return resolved(def).group();
+    }
+
+    private Built resolved(ModelDefinition def) {
+        Built done = built.get(def);
         if (done != null) return done;
         building.put(def, true);
         List<Surface> surfaces = new ArrayList<>(def.surfaces.size());
         for (Surface s : def.surfaces) if (valid(s)) surfaces.add(s);
         List<Instance> instances = new ArrayList<>();
+        long placed = surfaces.size();
+        int height = 0;
         for (InstanceRef ref : def.instances) {
             ModelDefinition target = ref.definition() != null ? ref.definition() : models.get(ref.name());
             String name = target != null ? target.name : ref.name();
@@ -78,18 +96,35 @@ final class SceneResolver {
             } else if (building.containsKey(target)) {
                 diagnostics.error(ref.line(), "io: instancing '" + name + "' here makes a cycle (model '" + name
                         + "' would contain itself); line ignored");
-            } else if (ref.transform().isSingular()) {
-                diagnostics.warning(ref.line(), "io: the transform of this instance of '" + name
-                        + "' is singular (it flattens space); instance left out");
-                group(target); // still check its lines
+            } else if (building.size() > MAX_NESTING) { // checked before recursing: no input can overflow the stack
+                tooDeep(ref, name);
             } else {
-                instances.add(new Instance(name, group(target), ref.transform(), ref.line()));
+                Built model = resolved(target);
+                if (ref.transform().isSingular()) {
+                    diagnostics.warning(ref.line(), "io: the transform of this instance of '" + name
+                            + "' is singular (it flattens space); instance left out");
+                } else if (model.height() >= MAX_NESTING) {
+                    tooDeep(ref, name);
+                } else if (placed + model.placed() > MAX_PLACED_SURFACES) {
+                    diagnostics.error(ref.line(), "io: this instance of '" + name + "' would place " + model.placed()
+                            + " more surfaces, over the limit of " + MAX_PLACED_SURFACES + " in one model or scene;"
+                            + " instance left out");
+                } else {
+                    instances.add(new Instance(name, model.group(), ref.transform(), ref.line()));
+                    placed += model.placed();
+                    height = Math.max(height, model.height() + 1);
+                }
             }
         }
         building.remove(def);
-        Group g = new Group(surfaces, instances);
-        built.put(def, g);
-        return g;
+        Built b = new Built(new Group(surfaces, instances), height, placed);
+        built.put(def, b);
+        return b;
+    }
+
+    private void tooDeep(InstanceRef ref, String name) {
+        diagnostics.error(ref.line(), "io: instancing '" + name + "' here nests models more than " + MAX_NESTING
+                + " deep; line ignored");
     }
 
     private boolean indexOk(int index, int line, String type) {

@@ -1,0 +1,60 @@
+package rt.parse;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import org.junit.jupiter.api.Test;
+import rt.parse.Diagnostic.Severity;
+
+/**
+ * Model instancing from hostile input: a chain of models far deeper than any real scene must
+ * not overflow the stack, and a few lines that double the placed surfaces at every level
+ * must not expand to 2^k copies (RTS-SPEC §4 says nothing about limits; these are ours,
+ * documented in docs/robustness.md).
+ */
+class HostileNestingTest {
+    @Test
+    void aChainOfModelsDeeperThanTheLimitIsCutWithAnErrorNotAStackOverflow() {
+        int depth = 20_000;
+        StringBuilder sb = new StringBuilder("vv 0 0 -5 0.5 0 0\nso m0\nss 0\neo h\n");
+        for (int i = 1; i <= depth; i++) sb.append("so m").append(i).append("\nio m").append(i - 1).append("\neo h\n");
+        sb.append("io m").append(depth).append('\n');
+        ReadResult r = SceneReader.read(sb.toString());
+        assertThat(r.diagnostics()).isNotEmpty().allSatisfy(d -> {
+            assertThat(d.severity()).isEqualTo(Severity.ERROR);
+            assertThat(d.text()).contains("nests models more than " + SceneResolver.MAX_NESTING + " deep");
+        });
+        assertThat(height(r.scene().root())).isLessThanOrEqualTo(SceneResolver.MAX_NESTING);
+    }
+
+    @Test
+    void aChainAtTheLimitIsKeptWhole() {
+        int depth = SceneResolver.MAX_NESTING;
+        StringBuilder sb = new StringBuilder("vv 0 0 -5 0.5 0 0\nso m0\nss 0\neo h\n");
+        for (int i = 1; i < depth; i++) sb.append("so m").append(i).append("\nio m").append(i - 1).append("\neo h\n");
+        sb.append("io m").append(depth - 1).append('\n');
+        ReadResult r = SceneReader.read(sb.toString());
+        assertThat(r.diagnostics()).isEmpty();
+        assertThat(r.scene().root().placedSurfaceCount()).isEqualTo(1);
+        assertThat(height(r.scene().root())).isEqualTo(SceneResolver.MAX_NESTING);
+        // one level more is refused
+        ReadResult over = SceneReader.read(sb + "so top\nio m" + (depth - 1) + "\neo x\n");
+        assertThat(over.diagnostics()).hasSize(1);
+    }
+
+    @Test
+    void doublingInstancesStopAtThePlacedSurfaceLimit() {
+        StringBuilder sb = new StringBuilder("vv 0 0 -5 0.5 0 0\nso m0\nss 0\neo h\n");
+        for (int i = 1; i <= 60; i++) sb.append("so m").append(i).append("\nio m").append(i - 1).append("\nio m").append(i - 1).append("\neo h\n");
+        sb.append("io m60\n");
+        ReadResult r = SceneReader.read(sb.toString());
+        assertThat(r.diagnostics()).isNotEmpty().allSatisfy(d -> assertThat(d.text()).contains("over the limit"));
+        long placed = r.scene().root().placedSurfaceCount();
+        assertThat(placed).isLessThanOrEqualTo(SceneResolver.MAX_PLACED_SURFACES).isGreaterThan(SceneResolver.MAX_PLACED_SURFACES / 4);
+    }
+
+    private static int height(rt.scene.Group g) {
+        int h = 0;
+        for (rt.scene.Instance i : g.instances()) h = Math.max(h, 1 + height(i.model()));
+        return h;
+    }
+}
