@@ -17,10 +17,16 @@ public record Vec3(double x, double y, double z) {
 
     public boolean isZero() { return x == 0 && y == 0 && z == 0; }
 
-    /** This vector scaled to unit length; the zero vector stays zero. */
+    /**
+     * This vector scaled to unit length; the zero vector stays zero. Divided by its largest
+     * component first (as hypot does), so the squares neither underflow nor overflow: a
+     * direction written as 1e-200 or 1e200 is still a direction.
+     */
     public Vec3 normalized() {
-        double len = length();
-        return len == 0 ? this : times(1 / len);
+        double m = maxAbs();
+        if (m == 0 || !Double.isFinite(m)) return m == 0 ? this : times(1 / length());
+        Vec3 s = new Vec3(x / m, y / m, z / m);
+        return s.times(1 / s.length());
     }
 
     public double maxAbs() { return Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))); }
