@@ -1,0 +1,98 @@
+package rt.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.SplittableRandom;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The command line on hostile input: --strict refuses any input with diagnostics (exit 1, no
+ * image), everything else renders with messages in the rts:LINE: format, and no stack trace
+ * ever reaches standard error.
+ */
+class HostileCliTest {
+    @TempDir Path dir;
+
+    record Run(int code, String err, Path out) {}
+
+    private Run run(String scene, String... options) throws IOException {
+        return run(scene.getBytes(StandardCharsets.ISO_8859_1), options);
+    }
+
+    private Run run(byte[] scene, String... options) throws IOException {
+        Path in = Files.write(dir.resolve("in-" + System.nanoTime() + ".rts"), scene);
+        Path out = dir.resolve("out-" + System.nanoTime() + ".png");
+        String[] args = new String[options.length + 4];
+        System.arraycopy(options, 0, args, 0, options.length);
+        args[options.length] = "--size";
+        args[options.length + 1] = "16x16";
+        args[options.length + 2] = "-o" + out;
+        args[options.length + 3] = in.toString();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int code = Main.run(args, new PrintStream(err, true, StandardCharsets.UTF_8));
+        String text = err.toString(StandardCharsets.UTF_8);
+        assertThat(text).doesNotContain("Exception").doesNotContain("\tat ").doesNotContain("Error:");
+        return new Run(code, text, out);
+    }
+
+    static final String GOOD = "vv 0 0 -5 1 0 0\nss 0\nvv 0 5 0 0 0 0\npl 1 1\n";
+    static final String BAD = GOOD + "zz what\nss 99\nvv 1 2 NaN 0 0 0\n";
+
+    @Test
+    void strictRefusesAnInputWithDiagnosticsAndWritesNoImage() throws IOException {
+        Run r = run(BAD, "--strict");
+        assertThat(r.code()).isEqualTo(ExitCode.INPUT_REJECTED).isEqualTo(1);
+        assertThat(Files.exists(r.out())).isFalse();
+        assertThat(r.err()).contains("rts:5: warning:").contains("rts:6: error:").contains("rts:7: warning:")
+                .contains("no image written");
+    }
+
+    @Test
+    void strictAcceptsACleanInput() throws IOException {
+        Run r = run(GOOD, "--strict");
+        assertThat(r.code()).isZero();
+        assertThat(Files.size(r.out())).isGreaterThan(0);
+        assertThat(r.err()).isEmpty();
+    }
+
+    @Test
+    void withoutStrictTheSameInputRendersWithItsMessages() throws IOException {
+        Run r = run(BAD);
+        assertThat(r.code()).isZero();
+        assertThat(Files.size(r.out())).isGreaterThan(0);
+        assertThat(r.err().lines()).hasSize(3).allMatch(l -> l.matches("rts:\\d+: (warning|error): .*"));
+    }
+
+    @Test
+    void binaryGarbageDeepNestingAndEmptyInputsAllRenderWithoutAStackTrace() throws IOException {
+        byte[] garbage = new byte[20_000];
+        new SplittableRandom(1).nextBytes(garbage);
+        StringBuilder chain = new StringBuilder("vv 0 0 -5 0.5 0 0\nso m0\nss 0\neo h\n");
+        for (int i = 1; i <= 5000; i++) chain.append("so m").append(i).append("\nio m").append(i - 1).append("\neo h\n");
+        chain.append("io m5000\n");
+        for (byte[] input : new byte[][] {garbage, chain.toString().getBytes(StandardCharsets.US_ASCII), new byte[0],
+                "se d s a 1000000000 1\nsm 1 1 1 1\nvv 0 0 -1 0 0 1\nps 0\nvv 0 0 1 0 0 -1\nps 1\n".getBytes(StandardCharsets.US_ASCII)}) {
+            Run r = run(input);
+            assertThat(r.code()).isZero();
+            assertThat(Files.size(r.out())).isGreaterThan(0);
+            assertThat(r.err().lines()).allMatch(l -> l.matches("rts:\\d+: (warning|error): .*"));
+        }
+        assertThat(run(garbage, "--strict").code()).isEqualTo(ExitCode.INPUT_REJECTED);
+    }
+
+    @Test
+    void aMissingFileIsAnIoErrorWithAMessage() {
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int code = Main.run(new String[] {"-o" + dir.resolve("x.png"), dir.resolve("missing.rts").toString()},
+                new PrintStream(err, true, StandardCharsets.UTF_8));
+        assertThat(code).isEqualTo(ExitCode.IO);
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("no such file").doesNotContain("Exception");
+    }
+}
