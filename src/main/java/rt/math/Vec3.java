@@ -18,13 +18,16 @@ public record Vec3(double x, double y, double z) {
     public boolean isZero() { return x == 0 && y == 0 && z == 0; }
 
     /**
-     * This vector scaled to unit length; the zero vector stays zero. Divided by its largest
-     * component first (as hypot does), so the squares neither underflow nor overflow: a
-     * direction written as 1e-200 or 1e200 is still a direction.
+     * This vector scaled to unit length; the zero vector stays zero. When the squares would
+     * underflow or overflow (components beyond 2^±500), it is divided by its largest
+     * component first, as hypot does: a direction written as 1e-200 or 1e200 is still a
+     * direction.
      */
     public Vec3 normalized() {
+        double len = length();
+        if (len > 0x1p-500 && len < 0x1p500) return times(1 / len);
         double m = maxAbs();
-        if (m == 0 || !Double.isFinite(m)) return m == 0 ? this : times(1 / length());
+        if (m == 0 || !Double.isFinite(m)) return m == 0 ? this : times(1 / len);
         Vec3 s = new Vec3(x / m, y / m, z / m);
         return s.times(1 / s.length());
     }
