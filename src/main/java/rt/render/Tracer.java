@@ -17,8 +17,14 @@ final class Tracer {
     static final double NEGLIGIBLE_WEIGHT = 1e-6;
     /** Shadow rays in reference mode ignore occluders this close (in segment parameter), as the course's solution did. */
     static final double REFERENCE_SHADOW_EPSILON = 0.001;
-    /** Secondary rays leave the surface by this much times max(1, |x|∞) (RTS-SPEC §3, §5). */
-    static final double RELATIVE_OFFSET = 1e-9;
+    /**
+     * Secondary rays leave the surface by this much times max(1, |o|∞, |x|∞) (RTS-SPEC §3, §5):
+     * 2^-40 ≈ 9e-13 is thousands of ulps of that magnitude, far above the error of x = o + t·d,
+     * and at |x| = 10^4 only 1e-8, so a radius-0.0001 object there renders as it does at the
+     * origin (1e-9 moved its shadow edges by a tenth of its radius). The reference images are
+     * reproduced as well as with 1e-9.
+     */
+    static final double RELATIVE_OFFSET = 0x1p-40;
 
     private final SceneData s;
     private final Intersector isect;
@@ -122,7 +128,7 @@ final class Tracer {
         if (s.lightCount > 0 && (s.diffuse || s.specular)) {
             double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
             double vx = -dx / dlen, vy = -dy / dlen, vz = -dz / dlen;
-            double offset = RELATIVE_OFFSET * Math.max(1, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))));
+            double offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, x, y, z);
             for (int L = 0; L < s.lightCount; L++) {
                 double lx, ly, lz, toLightX = 0, toLightY = 0, toLightZ = 0;
                 boolean point = s.lightIsPoint[L];
@@ -176,7 +182,7 @@ final class Tracer {
             double ddx = dx / dlen, ddy = dy / dlen, ddz = dz / dlen;
             double dn = ddx * ux + ddy * uy + ddz * uz;
             double rx = ddx - 2 * dn * ux, ry = ddy - 2 * dn * uy, rz = ddz - 2 * dn * uz;
-            double offset = RELATIVE_OFFSET * Math.max(1, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))));
+            double offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, x, y, z);
             // leave on the side the reflected ray goes to
             double side = rx * gx + ry * gy + rz * gz >= 0 ? offset : -offset;
             reflectionRays++;
@@ -208,6 +214,12 @@ final class Tracer {
             return isect.occluded(sx, sy, sz, qx - sx, qy - sy, qz - sz, 0, 1 - 1e-9);
         }
         return isect.occluded(sx, sy, sz, lx, ly, lz, 0, Double.POSITIVE_INFINITY);
+    }
+
+    /** max(1, |o|∞, |x|∞): x = o + t·d is accurate to a few ulps of this (RTS-SPEC §5). */
+    private static double magnitude(double ox, double oy, double oz, double x, double y, double z) {
+        double m = Math.max(Math.abs(ox), Math.max(Math.abs(oy), Math.abs(oz)));
+        return Math.max(1, Math.max(m, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z)))));
     }
 
     private static double clamp(double c) {

@@ -59,6 +59,27 @@ class AcneTest {
         assertThat(acne).isEmpty();
     }
 
+    @Test
+    void aPlaneSeenFromFarAwayAtGrazingAnglesHasNoAcne() {
+        // the hit points are near the origin but computed from an eye 10^4 away, so their
+        // error is set by the eye's magnitude, not theirs
+        long pixels = 0;
+        for (Mode mode : Mode.values()) {
+            for (double h : new double[] {0.01, 1, 100, 9999.9999}) {
+                for (double[] light : new double[][] {{3, 5, 0}, {-2, 0.001, 1}, {0, 9999.9999, -9999.9999}}) {
+                    String text = "se d s %s 0 0.2\nvv 0 " + h + " 9999.9999 0 " + (-h) + " -9999.9999\ncc 0\n"
+                            + Scenes.vv(light, new double[3]) + "pl 1 0.8\nvv 0 0 0 0.3 -1 -0.2\ndl 2 0.5\n"
+                            + "dm 0.7 0.7 0.7\nsm 0.4 0.4 0.4 8\nvv 0.5 0 -0.25 0 1 0\nps 3\n";
+                    Image on = Scenes.render(Scenes.read(text.replace("%s", "a")), mode, SIZE);
+                    Image off = Scenes.render(Scenes.read(text.replace("%s", "x")), mode, SIZE);
+                    assertThat(on.rgb()).as("%s h=%s light=%s", mode, h, java.util.Arrays.toString(light)).isEqualTo(off.rgb());
+                    pixels += on.rgb().length;
+                }
+            }
+        }
+        System.out.printf("acne: far-eye grazing plane, %d pixels, 0 acne pixels%n", pixels);
+    }
+
     /**
      * One convex object of size r at c, seen from 3r away on the side towards the origin, with
      * a point light off to one side (so the terminator crosses the image) and a directional
