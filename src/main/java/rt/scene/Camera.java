@@ -20,7 +20,7 @@ public record Camera(Vec3 eye, Vec3 u, Vec3 v, Vec3 w) {
      */
     public static Optional<Camera> looking(Vec3 eye, Vec3 direction) {
         Vec3 u = direction.cross(new Vec3(0, 1, 0));
-        if (u.isZero() || !Double.isFinite(u.length()) || u.length() == 0) return Optional.empty();
+        if (u.isZero() || !Double.isFinite(u.maxAbs())) return Optional.empty(); // not its length: 1e-200 squares to 0
         Vec3 w = direction.times(-1).normalized();
         Vec3 un = u.normalized();
         return Optional.of(new Camera(eye, un, w.cross(un), w));
