@@ -32,11 +32,13 @@ import rt.render.Renderer;
 /** {@code java -jar rt.jar [options] [FILE...] < scene.rts > out.png} */
 @Command(name = "rt", mixinStandardHelpOptions = true, versionProvider = Main.Version.class, sortOptions = false,
         description = {
-            "Renders an RTS scene (read from standard input, or from the FILEs concatenated in order)",
-            "and writes a PNG image to standard output or to the --output file.", ""},
-        footer = {"", "Exit status: 0 image written; 1 --strict and the input had problems; 2 bad command line;",
-            "3 input unreadable, output unwritable or a terminal; 4 internal error.",
-            "Messages about the input go to standard error as rts:LINE: warning|error: text."})
+            "Renders an RTS scene, read from standard input (or from the FILEs, concatenated in order), "
+                    + "and writes a PNG image to standard output or to the --output file.", ""},
+        footer = {"", "Exit status:", "  0  image written (input messages, if any, were printed)",
+            "  1  --strict, and the input had warnings or errors: no image", "  2  bad command line",
+            "  3  input unreadable, output unwritable, or standard output is a terminal", "  4  internal error",
+            "", "Messages about the input go to standard error as rts:LINE: warning|error: text",
+            "", "Example: java -jar rt.jar < scene.rts > out.png"})
 public final class Main implements Callable<Integer> {
     @Parameters(arity = "0..*", paramLabel = "FILE", description = "scene files, read in order as one input (default: standard input)")
     private List<Path> files = new ArrayList<>();
@@ -70,8 +72,8 @@ public final class Main implements Callable<Integer> {
         System.exit(run(args, System.err));
     }
 
-    /** Runs the command line; returns the exit status. */
-    static int run(String[] args, PrintStream err) {
+    /** Runs the command line as {@code main} would, messages to {@code err}; returns the exit status. */
+    public static int run(String[] args, PrintStream err) {
         CommandLine cl = new CommandLine(new Main(err));
         cl.setErr(new java.io.PrintWriter(err, true));
         cl.setExecutionExceptionHandler((e, cmd, parsed) -> {
@@ -168,7 +170,7 @@ public final class Main implements Callable<Integer> {
         return new SequenceInputStream(Collections.enumeration(streams));
     }
 
-    /** An image size; a record, not an int[], which picocli would take as a multi-value option. */
+    /** An image size in pixels. */
     record Size(int width, int height) {}
 
     /** Parses {@code WxH}. */
