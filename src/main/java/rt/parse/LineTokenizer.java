@@ -12,6 +12,8 @@ import java.nio.charset.StandardCharsets;
  */
 final class LineTokenizer {
     private static final int MAX_FIELDS = 64;
+    /** Bytes kept of one line: no RTS line needs more; the rest is skipped, so memory never grows with the text. */
+    static final int MAX_LINE = 1 << 20;
 
     private final InputStream in;
     private final byte[] chunk = new byte[1 << 16];
@@ -25,12 +27,14 @@ final class LineTokenizer {
     private int fieldCount;
     private int extraFields; // fields beyond MAX_FIELDS: counted, not stored
     private int lineNumber;
+    private boolean overlong;
 
     LineTokenizer(InputStream in) { this.in = in; }
 
     /** Reads the next line; false at the end of the input. */
     boolean next() throws IOException {
         lineLen = 0;
+        overlong = false;
         boolean sawBytes = false;
         while (true) {
             if (chunkPos == chunkLen && !fill()) {
@@ -62,7 +66,8 @@ final class LineTokenizer {
     }
 
     private void append(int from, int to) {
-        int n = to - from;
+        int n = Math.min(to - from, MAX_LINE - lineLen);
+        if (n < to - from) overlong = true;
         if (lineLen + n > line.length) {
             byte[] bigger = new byte[Math.max(line.length * 2, lineLen + n)];
             System.arraycopy(line, 0, bigger, 0, lineLen);
@@ -93,6 +98,9 @@ final class LineTokenizer {
     }
 
     int lineNumber() { return lineNumber; }
+
+    /** Whether the line was longer than {@link #MAX_LINE} bytes (only its start was kept). */
+    boolean overlong() { return overlong; }
 
     /** Number of fields on the line, the type field included. */
     int fieldCount() { return fieldCount + extraFields; }

@@ -72,6 +72,10 @@ public final class SceneReader {
         in = new LineTokenizer(input);
         while (in.next()) {
             if (in.fieldCount() == 0 || in.isComment()) continue;
+            if (in.overlong()) {
+                diagnostics.warning(in.lineNumber(), "line longer than " + (LineTokenizer.MAX_LINE >> 20) + " MiB; line ignored");
+                continue;
+            }
             readLine();
         }
         int lastLine = in.lineNumber();
