@@ -46,6 +46,13 @@
       <version>${xchart.version}</version>
       <scope>test</scope>
     </dependency>
+    <!-- property-based fuzzing of the reader -->
+    <dependency>
+      <groupId>net.jqwik</groupId>
+      <artifactId>jqwik</artifactId>
+      <version>${jqwik.version}</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
