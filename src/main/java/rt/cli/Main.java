@@ -72,6 +72,8 @@ public final class Main implements Callable<Integer> {
 
     /** Runs the command line; returns the exit status. */
     static int run(String[] args, PrintStream err) {
+        Main direct = FastPath.parse(args, err);
+        if (direct != null) return direct.callReportingErrors();
         CommandLine cl = new CommandLine(new Main(err));
         cl.setErr(new java.io.PrintWriter(err, true));
         cl.setExecutionExceptionHandler((e, cmd, parsed) -> {
@@ -140,6 +142,67 @@ public final class Main implements Callable<Integer> {
                     r.total() / (renderNanos / 1e3));
         }
         return ExitCode.OK;
+    }
+
+    /** {@link #call()} with the execution exception handler's behaviour, for the fast path. */
+    private int callReportingErrors() {
+        try {
+            return call();
+        } catch (Exception | Error e) {
+            err.println("rt: internal error: " + e + " (please report it, with the scene)");
+            if (System.getenv("RT_DEBUG") != null) e.printStackTrace(err);
+            return ExitCode.INTERNAL;
+        }
+    }
+
+    /**
+     * The common command lines (no arguments, or only well-formed options and files) parsed
+     * by hand: picocli's reflection and class loading cost about 0.1 s of a 0.3 s run.
+     * Anything else (help, version, a bad or unknown option) returns null and goes to picocli,
+     * which owns every message.
+     */
+    static final class FastPath {
+        private FastPath() {}
+
+        static Main parse(String[] args, PrintStream err) {
+            Main m = new Main(err);
+            try {
+                for (int i = 0; i < args.length; i++) {
+                    String a = args[i];
+                    String value = null;
+                    int eq = a.indexOf('=');
+                    if (a.startsWith("--") && eq > 0) {
+                        value = a.substring(eq + 1);
+                        a = a.substring(0, eq);
+                    }
+                    switch (a) {
+                        case "--precise" -> { if (value != null) return null; m.precise = true; }
+                        case "--strict" -> { if (value != null) return null; m.strict = true; }
+                        case "--stats" -> { if (value != null) return null; m.stats = true; }
+                        case "-o", "--output", "--size", "--threads", "--spp" -> {
+                            if (value == null) {
+                                if (i + 1 >= args.length) return null;
+                                value = args[++i];
+                            }
+                            if (value.isEmpty() || value.startsWith("-")) return null;
+                            switch (a) {
+                                case "--size" -> m.size = new SizeConverter().convert(value);
+                                case "--threads" -> m.threads = Integer.parseInt(value);
+                                case "--spp" -> m.samples = Integer.parseInt(value);
+                                default -> m.output = Path.of(value);
+                            }
+                        }
+                        default -> {
+                            if (a.startsWith("-") || value != null) return null;
+                            m.files.add(Path.of(a));
+                        }
+                    }
+                }
+            } catch (RuntimeException e) { // a malformed value: picocli reports it
+                return null;
+            }
+            return m;
+        }
     }
 
     private int usage(String message) {

@@ -3,11 +3,25 @@ package rt.output;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.io.OutputStream;
-import javax.imageio.ImageIO;
+import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
+import java.util.zip.CRC32;
+import java.util.zip.Deflater;
 import rt.render.Image;
 
-/** Writes an {@link Image} as an 8-bit RGB PNG. */
+/**
+ * Writes an {@link Image} as an 8-bit RGB PNG (ISO/IEC 15948): IHDR, one IDAT of the
+ * zlib-compressed scanlines, IEND. Written directly rather than through ImageIO, whose
+ * class loading and set-up alone cost about 0.1 s of a 0.3 s run.
+ *
+ * <p>Each scanline uses filter 1 (Sub: each byte minus the byte one pixel to its left),
+ * which suits the smooth gradients of rendered images, and deflate level 4, which
+ * compresses nearly as well as the default level 6 at about half the time.
+ */
 public final class PngWriter {
+    private static final byte[] SIGNATURE = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    static final int DEFLATE_LEVEL = 4;
+
     private PngWriter() {}
 
     public static BufferedImage toBufferedImage(Image image) {
@@ -17,7 +31,70 @@ public final class PngWriter {
     }
 
     public static void write(Image image, OutputStream out) throws IOException {
-        if (!ImageIO.write(toBufferedImage(image), "png", out)) throw new IOException("no PNG writer available");
+        int w = image.width(), h = image.height();
+        out.write(SIGNATURE);
+        byte[] ihdr = new byte[13];
+        putInt(ihdr, 0, w);
+        putInt(ihdr, 4, h);
+        ihdr[8] = 8; // bit depth
+        ihdr[9] = 2; // colour type: RGB
+        // compression 0, filter 0, interlace 0
+        chunk(out, "IHDR", ihdr, ihdr.length);
+
+        Deflater deflater = new Deflater(DEFLATE_LEVEL);
+        try {
+            int[] rgb = image.rgb();
+            byte[] line = new byte[1 + 3 * w];
+            byte[] buf = new byte[1 << 16];
+            byte[] idat = new byte[Math.max(1 << 16, w * h / 4)];
+            int idatLength = 0;
+            for (int y = 0; y < h; y++) {
+                line[0] = 1; // Sub
+                int prev = 0;
+                for (int x = 0, o = 1, p = y * w; x < w; x++, o += 3) {
+                    int c = rgb[p + x];
+                    line[o] = (byte) ((c >>> 16) - (prev >>> 16));
+                    line[o + 1] = (byte) ((c >>> 8) - (prev >>> 8));
+                    line[o + 2] = (byte) (c - prev);
+                    prev = c;
+                }
+                deflater.setInput(line);
+                boolean last = y == h - 1;
+                if (last) deflater.finish();
+                do {
+                    int n = deflater.deflate(buf);
+                    if (idatLength + n > idat.length) idat = Arrays.copyOf(idat, Math.max(2 * idat.length, idatLength + n));
+                    System.arraycopy(buf, 0, idat, idatLength, n);
+                    idatLength += n;
+                } while (last ? !deflater.finished() : !deflater.needsInput());
+            }
+            chunk(out, "IDAT", idat, idatLength);
+        } finally {
+            deflater.end();
+        }
+        chunk(out, "IEND", new byte[0], 0);
         out.flush();
+    }
+
+    private static void chunk(OutputStream out, String type, byte[] data, int length) throws IOException {
+        byte[] head = new byte[8];
+        putInt(head, 0, length);
+        byte[] t = type.getBytes(StandardCharsets.US_ASCII);
+        System.arraycopy(t, 0, head, 4, 4);
+        out.write(head);
+        out.write(data, 0, length);
+        CRC32 crc = new CRC32();
+        crc.update(t);
+        crc.update(data, 0, length);
+        byte[] tail = new byte[4];
+        putInt(tail, 0, (int) crc.getValue());
+        out.write(tail);
+    }
+
+    private static void putInt(byte[] b, int o, int v) {
+        b[o] = (byte) (v >>> 24);
+        b[o + 1] = (byte) (v >>> 16);
+        b[o + 2] = (byte) (v >>> 8);
+        b[o + 3] = (byte) v;
     }
 }

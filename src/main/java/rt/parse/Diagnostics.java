@@ -8,6 +8,10 @@ import rt.parse.Diagnostic.Severity;
 /** Collects the reader's messages; they are reported in line order once reading is done. */
 final class Diagnostics {
     private final List<Diagnostic> list = new ArrayList<>();
+    // a class, not Comparator.comparingInt(Diagnostic::line): no lambda bootstrap at start-up
+    private static final Comparator<Diagnostic> BY_LINE = new Comparator<>() {
+        @Override public int compare(Diagnostic a, Diagnostic b) { return Integer.compare(a.line(), b.line()); }
+    };
 
     void warning(int line, String text) { list.add(new Diagnostic(line, Severity.WARNING, text)); }
 
@@ -16,7 +20,7 @@ final class Diagnostics {
     /** All messages, sorted by line (stable, so one line's messages keep their order). */
     List<Diagnostic> sorted() {
         List<Diagnostic> copy = new ArrayList<>(list);
-        copy.sort(Comparator.comparingInt(Diagnostic::line));
+        if (copy.size() > 1) copy.sort(BY_LINE);
         return List.copyOf(copy);
     }
 }

@@ -92,7 +92,7 @@ public final class SceneReader {
             return;
         }
         char a = (char) (in.byteAt(0, 0) & 0xff), b = (char) (in.byteAt(0, 1) & 0xff);
-        switch ("" + a + b) {
+        switch (String.valueOf(new char[] {a, b})) { // not "" + a + b: its invokedynamic bootstrap costs ms at start-up
             case "vv" -> vertex(line);
             case "am" -> colourLine(line, "am", 0);
             case "dm" -> colourLine(line, "dm", 1);

@@ -42,38 +42,34 @@ public final class Renderer {
     /** The rays cast by the last completed render. */
     public RayStats lastStats() { return lastStats; }
 
-    public Image render(Camera camera) { return render(camera, options.width(), options.height(), options.samples(), () -> false, t -> {}); }
+    public Image render(Camera camera) { return render(camera, options.width(), options.height(), options.samples(), NEVER, NO_PROGRESS); }
+
+    // classes, not lambdas: the first lambda's bootstrap costs tens of ms at start-up
+    private static final BooleanSupplier NEVER = new BooleanSupplier() {
+        @Override public boolean getAsBoolean() { return false; }
+    };
+    private static final IntConsumer NO_PROGRESS = new IntConsumer() {
+        @Override public void accept(int tiles) {}
+    };
 
     /**
      * Renders with the given camera and size; returns null if {@code cancelled} turned true
      * first. {@code tileDone} is called (from worker threads) with the count of finished tiles.
+     * The calling thread renders too, beside threads − 1 workers.
      */
     public Image render(Camera camera, int width, int height, int samples, BooleanSupplier cancelled, IntConsumer tileDone) {
         int[] rgb = new int[width * height];
         int tilesX = (width + TILE - 1) / TILE, tilesY = (height + TILE - 1) / TILE, tiles = tilesX * tilesY;
-        AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
         int threads = Math.max(1, Math.min(options.threads(), tiles));
+        TileQueue queue = new TileQueue(camera, width, height, samples, tilesX, tiles, rgb, cancelled, tileDone);
         Tracer[] tracers = new Tracer[threads];
         Thread[] workers = new Thread[threads];
-        for (int w = 0; w < threads; w++) {
-            Tracer tracer = tracers[w] = new Tracer(data);
-            Runnable job = () -> {
-                PixelSampler sampler = new PixelSampler(camera, width, height, samples, tracer);
-                for (int tile; (tile = next.getAndIncrement()) < tiles && !cancelled.getAsBoolean(); ) {
-                    int x0 = (tile % tilesX) * TILE, y0 = (tile / tilesX) * TILE;
-                    for (int y = y0; y < Math.min(y0 + TILE, height); y++) {
-                        for (int x = x0; x < Math.min(x0 + TILE, width); x++) rgb[y * width + x] = sampler.pixel(x, y);
-                    }
-                    tileDone.accept(done.incrementAndGet());
-                }
-            };
-            if (threads == 1) {
-                job.run();
-            } else {
-                workers[w] = new Thread(job, "rt-render-" + w);
-                workers[w].start();
-            }
+        for (int w = 0; w < threads; w++) tracers[w] = new Tracer(data);
+        for (int w = 1; w < threads; w++) {
+            workers[w] = new Thread(queue.job(tracers[w]), "rt-render-".concat(String.valueOf(w)));
+            workers[w].start();
         }
+        queue.job(tracers[0]).run();
         for (Thread t : workers) {
             if (t == null) continue;
             try {
@@ -83,12 +79,69 @@ public final class Renderer {
                 return null;
             }
         }
+        AtomicInteger done = queue.done;
         if (cancelled.getAsBoolean() && done.get() < tiles) return null;
         RayStats stats = new RayStats(0, 0, 0);
         for (Tracer t : tracers) stats = stats.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
         lastStats = stats;
         return new Image(width, height, rgb);
     }
+
+    /** The tiles of one render, handed out to the threads that ask for work. */
+    private static final class TileQueue {
+        final Camera camera;
+        final int width, height, samples, tilesX, tiles, stride;
+        final int[] rgb;
+        final BooleanSupplier cancelled;
+        final IntConsumer tileDone;
+        final AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
+
+        TileQueue(Camera camera, int width, int height, int samples, int tilesX, int tiles, int[] rgb,
+                BooleanSupplier cancelled, IntConsumer tileDone) {
+            this.camera = camera;
+            this.width = width;
+            this.height = height;
+            this.samples = samples;
+            this.tilesX = tilesX;
+            this.tiles = tiles;
+            this.stride = scatterStride(tiles);
+            this.rgb = rgb;
+            this.cancelled = cancelled;
+            this.tileDone = tileDone;
+        }
+
+        Runnable job(Tracer tracer) {
+            return new Runnable() {
+                @Override public void run() { work(tracer); }
+            };
+        }
+
+        void work(Tracer tracer) {
+            PixelSampler sampler = new PixelSampler(camera, width, height, samples, tracer);
+            for (int k; (k = next.getAndIncrement()) < tiles && !cancelled.getAsBoolean(); ) {
+                int tile = (int) ((long) k * stride % tiles);
+                int x0 = (tile % tilesX) * TILE, y0 = (tile / tilesX) * TILE;
+                for (int y = y0; y < Math.min(y0 + TILE, height); y++) {
+                    for (int x = x0; x < Math.min(x0 + TILE, width); x++) rgb[y * width + x] = sampler.pixel(x, y);
+                }
+                tileDone.accept(done.incrementAndGet());
+            }
+        }
+    }
+
+    /**
+     * Tiles are taken in the order k·stride mod tiles, a stride near tiles/φ and coprime with
+     * it, so the first tiles rendered are spread over the whole image. The JIT compiles the
+     * hot loops from the profile of the first few thousand rays; a profile taken from the
+     * sky alone would omit the branches that hits take and cost a deoptimisation later.
+     */
+    static int scatterStride(int tiles) {
+        int s = Math.max(1, (int) Math.round(tiles * 0.6180339887));
+        while (gcd(s, tiles) != 1) s++;
+        return s;
+    }
+
+    private static int gcd(int a, int b) { return b == 0 ? a : gcd(b, a % b); }
 
     /** Casts the rays of one pixel and averages them. */
     private static final class PixelSampler {

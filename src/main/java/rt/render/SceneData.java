@@ -1,5 +1,6 @@
 package rt.render;
 
+import java.util.ArrayList;
 import java.util.List;
 import rt.accel.Bvh;
 import rt.accel.Intersector;
@@ -39,7 +40,8 @@ final class SceneData {
         shadows = st.shadows();
         ambient = st.ambient();
         maxDepth = Math.min(st.mirrorDepth(), Renderer.MAX_MIRROR_DEPTH);
-        List<Light> lit = scene.lights().stream().filter(l -> l.intensity() > 0).toList();
+        List<Light> lit = new ArrayList<>(); // a loop, not a stream: streams cost class loading at start-up
+        for (Light l : scene.lights()) if (l.intensity() > 0) lit.add(l);
         lightCount = lit.size();
         lightIsPoint = new boolean[lightCount];
         lightVector = new double[3 * lightCount];
