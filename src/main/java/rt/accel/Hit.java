@@ -8,8 +8,10 @@ public final class Hit {
     public double t;
     /** {@link #SPHERE}, {@link #TRIANGLE} or {@link #PLANE}. */
     public int kind;
-    /** Index of the primitive within its kind. */
+    /** Index of the primitive within its kind; for a triangle, within its instance's mesh. */
     public int index;
+    /** For a triangle: the mesh instance it was hit in (see {@link SceneGeometry#triangleNormals}). */
+    public int instance;
     /** Barycentric weights of a triangle's corners a, b, c. */
     public double wa, wb, wc;
 }

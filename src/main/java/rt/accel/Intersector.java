@@ -1,39 +1,69 @@
 package rt.accel;
 
+import rt.accel.SceneGeometry.Mesh;
+
 /**
  * Finds where rays meet a {@link SceneGeometry}: the nearest hit, or whether anything at all
  * lies on a segment (shadow rays, which stop at the first). Not thread-safe: each rendering
- * thread has its own, sharing the immutable geometry and BVH.
+ * thread has its own, sharing the immutable geometry and its {@link Acceleration}.
  *
  * <p>Rays are o + t·d with any non-zero d (not necessarily unit); hits count for t strictly
- * inside (tMin, tMax). Planes are unbounded and are tested outside the BVH; a scene with few
- * bounded primitives is searched without one.
+ * inside (tMin, tMax). Planes are unbounded and are tested outside the BVHs. The top level
+ * (spheres and mesh instances) and each mesh are searched through their BVH, or linearly
+ * when small. A ray enters a transformed instance as M⁻¹o + t·M⁻¹d, so t means the same
+ * in every space.
  */
 public final class Intersector {
-    /** Below this many spheres and triangles a linear search beats the BVH. */
+    /**
+     * Below this many primitives a linear search beats a BVH (measured with the JMH
+     * benchmark in src/bench: see docs/performance.md).
+     */
     public static final int BVH_THRESHOLD = 8;
     /** Widens box exits by 2γ₃ so rounding never culls a box the ray touches (pbrt-v4 §6.8). */
     private static final double BOX_ROBUST = 1 + 2 * (3 * 0x1p-53) / (1 - 3 * 0x1p-53);
 
     private final SceneGeometry g;
-    private final Bvh bvh;
-    private final int[] stack = new int[2 * Bvh.MAX_DEPTH + 8];
+    private final Bvh top;
+    private final Bvh[] meshBvh;
+    private final boolean hasTriangles;
+    private final int[] stack = new int[4 * Bvh.MAX_DEPTH + 16];
 
     // the current ray and its precomputed forms
     private double ox, oy, oz, dx, dy, dz, ix, iy, iz;
     private int kx, ky, kz;
-    private double shx, shy, shz;
+    private double okx, oky, okz, shx, shy, shz;
+    // the world ray's, kept while the current ray is in an instance's space
+    private double sox, soy, soz, sdx, sdy, sdz, six, siy, siz, sokx, soky, sokz, sshx, sshy, sshz;
+    private int skx, sky, skz;
     // barycentrics of the last triangle hit by triangle()
     private double ua, ub, uc;
+    // the nearest search in progress
+    private double best;
+    private boolean found;
+    private Hit out;
 
-    public Intersector(SceneGeometry g, Bvh bvh) {
+    public Intersector(SceneGeometry g, Acceleration acc) {
         this.g = g;
-        this.bvh = bvh;
+        this.top = acc == null ? null : acc.top;
+        this.meshBvh = acc == null ? new Bvh[g.meshes.length] : acc.meshes;
+        this.hasTriangles = g.instanceCount > 0;
     }
 
-    /** The BVH to use for {@code g}, or null where a linear search is faster. */
-    public static Bvh accelerate(SceneGeometry g) {
-        return g.boundedCount() < BVH_THRESHOLD ? null : Bvh.build(g);
+    /** The BVHs to use for {@code g}: a tree for each level with at least {@link #BVH_THRESHOLD} primitives. */
+    public static Acceleration accelerate(SceneGeometry g) {
+        Bvh[] meshes = new Bvh[g.meshes.length];
+        for (int i = 0; i < meshes.length; i++) {
+            Mesh m = g.meshes[i];
+            if (m.count >= BVH_THRESHOLD) meshes[i] = Bvh.build(m.triangleBounds(), m.count);
+        }
+        Bvh top = null;
+        int n = g.boundedCount();
+        if (n >= BVH_THRESHOLD) {
+            float[] bounds = new float[6 * n];
+            for (int i = 0; i < n; i++) g.bounds(i, bounds, 6 * i);
+            top = Bvh.build(bounds, n);
+        }
+        return new Acceleration(top, meshes);
     }
 
     private void setRay(double ox, double oy, double oz, double dx, double dy, double dz) {
@@ -46,6 +76,7 @@ public final class Intersector {
         ix = 1 / dx;
         iy = 1 / dy;
         iz = 1 / dz;
+        if (!hasTriangles) return;
         // watertight triangle set-up (Woop, Benthin, Wald, JCGT 2013): shear so the ray is +z
         double ax = Math.abs(dx), ay = Math.abs(dy), az = Math.abs(dz);
         kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
@@ -60,52 +91,59 @@ public final class Intersector {
         shx = comp(kx, dx, dy, dz) / dkz;
         shy = comp(ky, dx, dy, dz) / dkz;
         shz = 1 / dkz;
+        okx = comp(kx, ox, oy, oz);
+        oky = comp(ky, ox, oy, oz);
+        okz = comp(kz, ox, oy, oz);
     }
 
     private static double comp(int k, double x, double y, double z) {
         return k == 0 ? x : k == 1 ? y : z;
     }
 
+    /** Takes the ray into instance {@code inst}'s space, keeping the world ray for {@link #leaveInstance()}. */
+    private void enterInstance(int inst) {
+        sox = ox; soy = oy; soz = oz; sdx = dx; sdy = dy; sdz = dz; six = ix; siy = iy; siz = iz;
+        skx = kx; sky = ky; skz = kz; sokx = okx; soky = oky; sokz = okz; sshx = shx; sshy = shy; sshz = shz;
+        final double[] w = g.worldToInstance;
+        int o = 12 * inst;
+        setRay(w[o] * ox + w[o + 1] * oy + w[o + 2] * oz + w[o + 3],
+                w[o + 4] * ox + w[o + 5] * oy + w[o + 6] * oz + w[o + 7],
+                w[o + 8] * ox + w[o + 9] * oy + w[o + 10] * oz + w[o + 11],
+                w[o] * dx + w[o + 1] * dy + w[o + 2] * dz,
+                w[o + 4] * dx + w[o + 5] * dy + w[o + 6] * dz,
+                w[o + 8] * dx + w[o + 9] * dy + w[o + 10] * dz);
+    }
+
+    private void leaveInstance() {
+        ox = sox; oy = soy; oz = soz; dx = sdx; dy = sdy; dz = sdz; ix = six; iy = siy; iz = siz;
+        kx = skx; ky = sky; kz = skz; okx = sokx; oky = soky; okz = sokz; shx = sshx; shy = sshy; shz = sshz;
+    }
+
     /** Finds the nearest hit in (tMin, tMax); fills {@code hit} and returns true if there is one. */
     public boolean nearest(double ox, double oy, double oz, double dx, double dy, double dz,
             double tMin, double tMax, Hit hit) {
         setRay(ox, oy, oz, dx, dy, dz);
-        double best = tMax;
-        boolean found = false;
-        if (bvh == null) {
-            for (int i = 0, n = g.boundedCount(); i < n; i++) {
-                double t = primitive(i, tMin, best);
-                if (t < best) {
-                    best = t;
-                    record(hit, i, t);
-                    found = true;
-                }
-            }
-        } else if (bvh.nodeCount > 0) {
+        best = tMax;
+        found = false;
+        out = hit;
+        if (top == null) {
+            for (int i = 0, n = g.boundedCount(); i < n; i++) nearestPrimitive(i, tMin, 0);
+        } else if (top.nodeCount > 0) {
             int sp = 0, node = 0;
-            final double[] box = bvh.box;
+            final float[] box = top.box;
             while (true) {
                 if (boxHit(box, 6 * node, tMin, best)) {
-                    int c = bvh.count[node];
-                    if (c > 0) {
-                        int first = bvh.link[node];
-                        for (int k = first; k < first + c; k++) {
-                            int p = bvh.primitives[k];
-                            double t = primitive(p, tMin, best);
-                            if (t < best) {
-                                best = t;
-                                record(hit, p, t);
-                                found = true;
-                            }
-                        }
+                    int info = top.info[node];
+                    if (info >>> 2 != 0) {
+                        int first = top.link[node];
+                        for (int k = first, end = first + (info >>> 2); k < end; k++) nearestPrimitive(top.primitives[k], tMin, sp);
                     } else {
-                        int a = bvh.axis[node];
-                        boolean negative = a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0;
-                        if (negative) {
+                        int a = info & 3; // visit the child nearer the ray's origin first
+                        if (a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0) {
                             stack[sp++] = node + 1;
-                            node = bvh.link[node];
+                            node = top.link[node];
                         } else {
-                            stack[sp++] = bvh.link[node];
+                            stack[sp++] = top.link[node];
                             node = node + 1;
                         }
                         continue;
@@ -125,7 +163,75 @@ public final class Intersector {
                 found = true;
             }
         }
+        out = null;
         return found;
+    }
+
+    private void nearestPrimitive(int p, double tMin, int sp) {
+        if (p < g.sphereCount) {
+            double t = sphere(p, tMin, best);
+            if (t < best) {
+                best = t;
+                out.t = t;
+                out.kind = Hit.SPHERE;
+                out.index = p;
+                found = true;
+            }
+        } else {
+            nearestInInstance(p - g.sphereCount, tMin, sp);
+        }
+    }
+
+    /** The nearest search over one instance's mesh, its stack above {@code base}. */
+    private void nearestInInstance(int inst, double tMin, int base) {
+        boolean moved = !g.instanceIdentity[inst];
+        if (moved) enterInstance(inst);
+        int meshIndex = g.instanceMesh[inst];
+        Mesh mesh = g.meshes[meshIndex];
+        Bvh b = meshBvh[meshIndex];
+        if (b == null) {
+            for (int i = 0; i < mesh.count; i++) nearestTriangle(mesh, inst, i, tMin);
+        } else {
+            int sp = base, node = 0;
+            final float[] box = b.box;
+            while (true) {
+                if (boxHit(box, 6 * node, tMin, best)) {
+                    int info = b.info[node];
+                    if (info >>> 2 != 0) {
+                        int first = b.link[node];
+                        for (int k = first, end = first + (info >>> 2); k < end; k++) nearestTriangle(mesh, inst, b.primitives[k], tMin);
+                    } else {
+                        int a = info & 3; // visit the child nearer the ray's origin first
+                        if (a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0) {
+                            stack[sp++] = node + 1;
+                            node = b.link[node];
+                        } else {
+                            stack[sp++] = b.link[node];
+                            node = node + 1;
+                        }
+                        continue;
+                    }
+                }
+                if (sp == base) break;
+                node = stack[--sp];
+            }
+        }
+        if (moved) leaveInstance();
+    }
+
+    private void nearestTriangle(Mesh mesh, int inst, int i, double tMin) {
+        double t = triangle(mesh, i, tMin, best);
+        if (t < best) {
+            best = t;
+            out.t = t;
+            out.kind = Hit.TRIANGLE;
+            out.instance = inst;
+            out.index = i;
+            out.wa = ua;
+            out.wb = ub;
+            out.wc = uc;
+            found = true;
+        }
     }
 
     /** Whether any surface lies at t in (tMin, tMax) along the ray. */
@@ -133,23 +239,23 @@ public final class Intersector {
             double tMin, double tMax) {
         setRay(ox, oy, oz, dx, dy, dz);
         for (int i = 0; i < g.planeCount; i++) if (plane(i, tMin, tMax) < tMax) return true;
-        if (bvh == null) {
-            for (int i = 0, n = g.boundedCount(); i < n; i++) if (primitive(i, tMin, tMax) < tMax) return true;
+        if (top == null) {
+            for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, 0)) return true;
             return false;
         }
-        if (bvh.nodeCount == 0) return false;
+        if (top.nodeCount == 0) return false;
         int sp = 0, node = 0;
-        final double[] box = bvh.box;
+        final float[] box = top.box;
         while (true) {
             if (boxHit(box, 6 * node, tMin, tMax)) {
-                int c = bvh.count[node];
-                if (c > 0) {
-                    int first = bvh.link[node];
-                    for (int k = first; k < first + c; k++) {
-                        if (primitive(bvh.primitives[k], tMin, tMax) < tMax) return true;
+                int info = top.info[node];
+                if (info >>> 2 != 0) {
+                    int first = top.link[node];
+                    for (int k = first, end = first + (info >>> 2); k < end; k++) {
+                        if (occludedBy(top.primitives[k], tMin, tMax, sp)) return true;
                     }
                 } else {
-                    stack[sp++] = bvh.link[node];
+                    stack[sp++] = top.link[node];
                     node = node + 1;
                     continue;
                 }
@@ -159,25 +265,45 @@ public final class Intersector {
         }
     }
 
-    private void record(Hit hit, int p, double t) {
-        hit.t = t;
-        if (p < g.sphereCount) {
-            hit.kind = Hit.SPHERE;
-            hit.index = p;
-        } else {
-            hit.kind = Hit.TRIANGLE;
-            hit.index = p - g.sphereCount;
-            hit.wa = ua;
-            hit.wb = ub;
-            hit.wc = uc;
+    private boolean occludedBy(int p, double tMin, double tMax, int sp) {
+        if (p < g.sphereCount) return sphere(p, tMin, tMax) < tMax;
+        int inst = p - g.sphereCount;
+        boolean moved = !g.instanceIdentity[inst];
+        if (moved) enterInstance(inst);
+        boolean hit = occludedInMesh(g.instanceMesh[inst], tMin, tMax, sp);
+        if (moved) leaveInstance();
+        return hit;
+    }
+
+    private boolean occludedInMesh(int meshIndex, double tMin, double tMax, int base) {
+        Mesh mesh = g.meshes[meshIndex];
+        Bvh b = meshBvh[meshIndex];
+        if (b == null) {
+            for (int i = 0; i < mesh.count; i++) if (triangle(mesh, i, tMin, tMax) < tMax) return true;
+            return false;
+        }
+        int sp = base, node = 0;
+        final float[] box = b.box;
+        while (true) {
+            if (boxHit(box, 6 * node, tMin, tMax)) {
+                int info = b.info[node];
+                if (info >>> 2 != 0) {
+                    int first = b.link[node];
+                    for (int k = first, end = first + (info >>> 2); k < end; k++) {
+                        if (triangle(mesh, b.primitives[k], tMin, tMax) < tMax) return true;
+                    }
+                } else {
+                    stack[sp++] = b.link[node];
+                    node = node + 1;
+                    continue;
+                }
+            }
+            if (sp == base) return false;
+            node = stack[--sp];
         }
     }
 
-    private double primitive(int p, double tMin, double tMax) {
-        return p < g.sphereCount ? sphere(p, tMin, tMax) : triangle(p - g.sphereCount, tMin, tMax);
-    }
-
-    private boolean boxHit(double[] b, int o, double tMin, double tMax) {
+    private boolean boxHit(float[] b, int o, double tMin, double tMax) {
         // slab test; a NaN from 0·∞ (ray in a slab's plane) fails both comparisons and is ignored
         double t0 = (b[o] - ox) * ix, t1 = (b[o + 3] - ox) * ix;
         if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
@@ -243,12 +369,13 @@ public final class Intersector {
      * vertex shared by two triangles is inside at least one of them. Returns t (and sets the
      * barycentrics) or +∞.
      */
-    double triangle(int i, double tMin, double tMax) {
-        final double[] p = g.triangleCorners;
-        int o = 9 * i;
-        double ax = p[o + kx] - comp(kx, ox, oy, oz), ay = p[o + ky] - comp(ky, ox, oy, oz), az = p[o + kz] - comp(kz, ox, oy, oz);
-        double bx = p[o + 3 + kx] - comp(kx, ox, oy, oz), by = p[o + 3 + ky] - comp(ky, ox, oy, oz), bz = p[o + 3 + kz] - comp(kz, ox, oy, oz);
-        double cx = p[o + 6 + kx] - comp(kx, ox, oy, oz), cy = p[o + 6 + ky] - comp(ky, ox, oy, oz), cz = p[o + 6 + kz] - comp(kz, ox, oy, oz);
+    double triangle(Mesh mesh, int i, double tMin, double tMax) {
+        final double[] p = mesh.vertices;
+        final int[] c = mesh.corners;
+        int a = 6 * c[3 * i], b = 6 * c[3 * i + 1], e = 6 * c[3 * i + 2];
+        double ax = p[a + kx] - okx, ay = p[a + ky] - oky, az = p[a + kz] - okz;
+        double bx = p[b + kx] - okx, by = p[b + ky] - oky, bz = p[b + kz] - okz;
+        double cx = p[e + kx] - okx, cy = p[e + ky] - oky, cz = p[e + kz] - okz;
         ax -= shx * az;
         ay -= shy * az;
         bx -= shx * bz;

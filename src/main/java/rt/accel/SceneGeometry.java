@@ -1,6 +1,10 @@
 package rt.accel;
 
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashMap;
 import java.util.IdentityHashMap;
+import java.util.List;
 import java.util.Map;
 import rt.math.Affine;
 import rt.math.Vec3;
@@ -15,19 +19,24 @@ import rt.scene.Triangle;
 import rt.scene.Vertices;
 
 /**
- * The scene's surfaces in world space, in flat arrays, ready for intersection: every
- * instance expanded, every CMT applied (RTS-SPEC §4).
+ * The scene's surfaces ready for intersection (RTS-SPEC §4), in flat arrays:
  *
  * <ul>
- *   <li>Spheres: the affine map from world space to the unit sphere's space (12 doubles), so
- *       a sphere under any non-singular CMT is intersected as the exact ellipsoid.
- *   <li>Triangles: world corners (9), world unit corner normals (9, all zero for a flat
- *       triangle) and the unit geometric normal oriented to the corner normals' side (3).
- *   <li>Planes: a world point and the unit world normal (6).
+ *   <li>Spheres, one per placed copy: the affine map from world space to the unit sphere's
+ *       space (12 doubles), so a sphere under any non-singular CMT is intersected as the
+ *       exact ellipsoid.
+ *   <li>Planes, one per placed copy: a world point and the unit world normal (6).
+ *   <li>Triangles are shared, not copied: the triangles of one model (one {@link Group})
+ *       that share one CMT S form a {@link Mesh} in the space of their raw vertex
+ *       coordinates, stored once however often the model is placed. Each placement is an
+ *       <em>instance</em>: the mesh and its transform to world space (the instancing CMTs
+ *       times S) with the inverse, into which rays are taken. A model placed 1000 times
+ *       costs one mesh and 1000 transforms.
  *   <li>Materials: k_a, k_d, k_s (3 each) and p, 10 doubles per material.
  * </ul>
  *
- * The arrays are public for the hot loops that read them; nothing may write to them.
+ * Models that are hidden and never instanced are never visited. The arrays are public or
+ * package-private for the hot loops that read them; nothing may write to them.
  */
 public final class SceneGeometry {
     public static final int MATERIAL_STRIDE = 10;
@@ -36,31 +45,37 @@ public final class SceneGeometry {
     public final int[] sphereMaterial;
     final int sphereCount;
 
-    public final double[] triangleCorners;
-    public final double[] triangleNormals;
-    public final double[] triangleFacet;
-    public final int[] triangleMaterial;
-    final int triangleCount;
-
     public final double[] planes;
     public final int[] planeMaterial;
     final int planeCount;
 
     public final double[] materials;
 
+    final Mesh[] meshes;
+    final int instanceCount;
+    final int[] instanceMesh;
+    /** Per instance: mesh → world (12) and world → mesh (12); identity instances skip the ray transform. */
+    final double[] instanceToWorld, worldToInstance;
+    final boolean[] instanceIdentity;
+    private final long triangleCount;
+
     private SceneGeometry(Builder b) {
-        sphereToUnit = java.util.Arrays.copyOf(b.sph, b.nSph * 12);
-        sphereMaterial = java.util.Arrays.copyOf(b.sphMat, b.nSph);
+        sphereToUnit = Arrays.copyOf(b.sph, b.nSph * 12);
+        sphereMaterial = Arrays.copyOf(b.sphMat, b.nSph);
         sphereCount = b.nSph;
-        triangleCorners = java.util.Arrays.copyOf(b.tri, b.nTri * 9);
-        triangleNormals = java.util.Arrays.copyOf(b.triN, b.nTri * 9);
-        triangleFacet = java.util.Arrays.copyOf(b.triG, b.nTri * 3);
-        triangleMaterial = java.util.Arrays.copyOf(b.triMat, b.nTri);
-        triangleCount = b.nTri;
-        planes = java.util.Arrays.copyOf(b.pln, b.nPln * 6);
-        planeMaterial = java.util.Arrays.copyOf(b.plnMat, b.nPln);
+        planes = Arrays.copyOf(b.pln, b.nPln * 6);
+        planeMaterial = Arrays.copyOf(b.plnMat, b.nPln);
         planeCount = b.nPln;
-        materials = java.util.Arrays.copyOf(b.mat, b.nMat * MATERIAL_STRIDE);
+        materials = Arrays.copyOf(b.mat, b.nMat * MATERIAL_STRIDE);
+        meshes = b.meshList.toArray(new Mesh[0]);
+        instanceCount = b.nInst;
+        instanceMesh = Arrays.copyOf(b.instMesh, b.nInst);
+        instanceToWorld = Arrays.copyOf(b.instToWorld, 12 * b.nInst);
+        worldToInstance = Arrays.copyOf(b.worldToInst, 12 * b.nInst);
+        instanceIdentity = Arrays.copyOf(b.instIdentity, b.nInst);
+        long t = 0;
+        for (int i = 0; i < instanceCount; i++) t += meshes[instanceMesh[i]].count;
+        triangleCount = t;
     }
 
     public static SceneGeometry of(Scene scene) {
@@ -70,54 +85,301 @@ public final class SceneGeometry {
     }
 
     public int sphereCount() { return sphereCount; }
-    public int triangleCount() { return triangleCount; }
+    /** Triangles placed in the scene, counting every instance's copies. */
+    public long placedTriangleCount() { return triangleCount; }
+    /** Triangles placed in the scene (as {@link #placedTriangleCount()}), for scenes below 2³¹. */
+    public int triangleCount() { return (int) Math.min(Integer.MAX_VALUE, triangleCount); }
+    /** Triangles stored: each mesh once, however often it is placed. */
+    public long storedTriangleCount() {
+        long n = 0;
+        for (Mesh m : meshes) n += m.count;
+        return n;
+    }
     public int planeCount() { return planeCount; }
-    /** Spheres and triangles: the primitives an acceleration structure can bound. */
-    public int boundedCount() { return sphereCount + triangleCount; }
+    public int meshCount() { return meshes.length; }
+    public int instanceCount() { return instanceCount; }
+    /** Top-level primitives an acceleration structure can bound: spheres, then mesh instances. */
+    public int boundedCount() { return sphereCount + instanceCount; }
 
-    /** Writes the world bounds of bounded primitive {@code id} (spheres first) into out[at..at+5]. */
-    void bounds(int id, double[] out, int at) {
+    /**
+     * Writes the world bounds of top-level primitive {@code id} (spheres first, then
+     * instances) into out[at..at+5], rounded outwards to floats.
+     */
+    void bounds(int id, float[] out, int at) {
         if (id < sphereCount) {
             // unit→world U = (world→unit)⁻¹; the ellipsoid's half extent on axis i is ‖row i of U's linear part‖
-            Affine u = Affine.of(java.util.Arrays.copyOfRange(sphereToUnit, 12 * id, 12 * id + 12)).inverse();
+            Affine u = Affine.of(Arrays.copyOfRange(sphereToUnit, 12 * id, 12 * id + 12)).inverse();
             for (int i = 0; i < 3; i++) {
                 double e = Math.sqrt(sq(u.get(i, 0)) + sq(u.get(i, 1)) + sq(u.get(i, 2)));
                 e *= 1 + 1e-12; // cover rounding in the inverse
-                out[at + i] = u.get(i, 3) - e;
-                out[at + 3 + i] = u.get(i, 3) + e;
+                Bvh.putBounds(out, at + i, u.get(i, 3) - e, u.get(i, 3) + e);
             }
+            return;
+        }
+        int inst = id - sphereCount;
+        double[] mb = meshes[instanceMesh[inst]].box;
+        double[] m = instanceToWorld;
+        int o = 12 * inst;
+        for (int i = 0; i < 3; i++) {
+            // the image of an axis-aligned box: centre ± Σ_j |m_ij|·half_j (Arvo 1990)
+            double c = m[o + 4 * i + 3], e = 0;
+            for (int j = 0; j < 3; j++) {
+                double mij = m[o + 4 * i + j];
+                c += mij * 0.5 * (mb[j] + mb[3 + j]);
+                e += Math.abs(mij) * 0.5 * (mb[3 + j] - mb[j]);
+            }
+            double pad = 1e-9 * (Math.abs(c) + e); // rounding of the transform
+            Bvh.putBounds(out, at + i, c - e - pad, c + e + pad);
+        }
+    }
+
+    /**
+     * The world-space normals of triangle {@code tri} of instance {@code inst}, computed as
+     * RTS-SPEC §2/§4 state: out[0..2] the unit geometric normal (p_b − p_a) × (p_c − p_a) of
+     * the world corners, turned to the side the corner normals point to; out[3..11] the unit
+     * world corner normals, normalise(inverse transpose · d/‖d‖), or all zero when the
+     * triangle is flat (some corner's d is zero).
+     */
+    public void triangleNormals(int inst, int tri, double[] out) {
+        Mesh mesh = meshes[instanceMesh[inst]];
+        double[] v = mesh.vertices, m = instanceToWorld, w = worldToInstance;
+        int o = 12 * inst;
+        int a = 6 * mesh.corners[3 * tri], b = 6 * mesh.corners[3 * tri + 1], c = 6 * mesh.corners[3 * tri + 2];
+        // world corners, as Affine.applyToPoint computes them
+        double ax = m[o] * v[a] + m[o + 1] * v[a + 1] + m[o + 2] * v[a + 2] + m[o + 3];
+        double ay = m[o + 4] * v[a] + m[o + 5] * v[a + 1] + m[o + 6] * v[a + 2] + m[o + 7];
+        double az = m[o + 8] * v[a] + m[o + 9] * v[a + 1] + m[o + 10] * v[a + 2] + m[o + 11];
+        double bx = m[o] * v[b] + m[o + 1] * v[b + 1] + m[o + 2] * v[b + 2] + m[o + 3] - ax;
+        double by = m[o + 4] * v[b] + m[o + 5] * v[b + 1] + m[o + 6] * v[b + 2] + m[o + 7] - ay;
+        double bz = m[o + 8] * v[b] + m[o + 9] * v[b + 1] + m[o + 10] * v[b + 2] + m[o + 11] - az;
+        double cx = m[o] * v[c] + m[o + 1] * v[c + 1] + m[o + 2] * v[c + 2] + m[o + 3] - ax;
+        double cy = m[o + 4] * v[c] + m[o + 5] * v[c + 1] + m[o + 6] * v[c + 2] + m[o + 7] - ay;
+        double cz = m[o + 8] * v[c] + m[o + 9] * v[c + 1] + m[o + 10] * v[c + 2] + m[o + 11] - az;
+        double fx = by * cz - bz * cy, fy = bz * cx - bx * cz, fz = bx * cy - by * cx;
+        double flen = Math.sqrt(fx * fx + fy * fy + fz * fz);
+        if (flen != 0) {
+            double inv = 1 / flen;
+            fx *= inv;
+            fy *= inv;
+            fz *= inv;
+        }
+        boolean curved = !zero(v, a) && !zero(v, b) && !zero(v, c);
+        if (!curved) {
+            Arrays.fill(out, 3, 12, 0);
         } else {
-            int t = 9 * (id - sphereCount);
-            for (int i = 0; i < 3; i++) {
-                double a = triangleCorners[t + i], b = triangleCorners[t + 3 + i], c = triangleCorners[t + 6 + i];
-                out[at + i] = Math.min(a, Math.min(b, c));
-                out[at + 3 + i] = Math.max(a, Math.max(b, c));
+            worldNormal(v, a, w, o, out, 3);
+            worldNormal(v, b, w, o, out, 6);
+            worldNormal(v, c, w, o, out, 9);
+            double sx = out[3] + out[6] + out[9], sy = out[4] + out[7] + out[10], sz = out[5] + out[8] + out[11];
+            if (fx * sx + fy * sy + fz * sz < 0) {
+                fx = fx * -1;
+                fy = fy * -1;
+                fz = fz * -1;
             }
         }
+        out[0] = fx;
+        out[1] = fy;
+        out[2] = fz;
+    }
+
+    private static boolean zero(double[] v, int at) { return v[at + 3] == 0 && v[at + 4] == 0 && v[at + 5] == 0; }
+
+    /** normalise(Lᵀ · normalise(d)) with L the linear part of world→mesh: the inverse transpose of mesh→world. */
+    private static void worldNormal(double[] v, int at, double[] w, int o, double[] out, int to) {
+        double dx = v[at + 3], dy = v[at + 4], dz = v[at + 5];
+        double len = Math.sqrt(dx * dx + dy * dy + dz * dz), inv = 1 / len;
+        dx *= inv;
+        dy *= inv;
+        dz *= inv;
+        double nx = w[o] * dx + w[o + 4] * dy + w[o + 8] * dz;
+        double ny = w[o + 1] * dx + w[o + 5] * dy + w[o + 9] * dz;
+        double nz = w[o + 2] * dx + w[o + 6] * dy + w[o + 10] * dz;
+        double nlen = Math.sqrt(nx * nx + ny * ny + nz * nz);
+        if (nlen != 0) {
+            double ni = 1 / nlen;
+            nx *= ni;
+            ny *= ni;
+            nz *= ni;
+        }
+        out[to] = nx;
+        out[to + 1] = ny;
+        out[to + 2] = nz;
+    }
+
+    /** The material index of triangle {@code tri} of instance {@code inst}. */
+    public int triangleMaterial(int inst, int tri) { return meshes[instanceMesh[inst]].material[tri]; }
+
+    /**
+     * The world corners of every placed triangle, 9 doubles each, instance by instance: a
+     * fresh array for tests and tools (the renderer never makes one).
+     */
+    public double[] worldTriangleCorners() {
+        double[] out = new double[9 * triangleCount()];
+        int k = 0;
+        for (int inst = 0; inst < instanceCount; inst++) {
+            Mesh mesh = meshes[instanceMesh[inst]];
+            Affine m = Affine.of(Arrays.copyOfRange(instanceToWorld, 12 * inst, 12 * inst + 12));
+            for (int t = 0; t < mesh.count; t++) {
+                for (int c = 0; c < 3; c++) {
+                    int v = 6 * mesh.corners[3 * t + c];
+                    Vec3 p = m.applyToPoint(new Vec3(mesh.vertices[v], mesh.vertices[v + 1], mesh.vertices[v + 2]));
+                    out[k++] = p.x();
+                    out[k++] = p.y();
+                    out[k++] = p.z();
+                }
+            }
+        }
+        return out;
     }
 
     private static double sq(double v) { return v * v; }
 
+    /** Triangles of one model under one CMT, on the shared vertex array. */
+    static final class Mesh {
+        final double[] vertices; // x y z dx dy dz per vertex, the scene's shared array
+        final int[] corners; // 3 vertex indices per triangle
+        final int[] material;
+        final int count;
+        final double[] box = new double[6]; // in the mesh's own space
+
+        Mesh(double[] vertices, int[] corners, int[] material, int count) {
+            this.vertices = vertices;
+            this.corners = corners;
+            this.material = material;
+            this.count = count;
+            Arrays.fill(box, 0, 3, Double.POSITIVE_INFINITY);
+            Arrays.fill(box, 3, 6, Double.NEGATIVE_INFINITY);
+            for (int i = 0; i < 3 * count; i++) {
+                int v = 6 * corners[i];
+                for (int k = 0; k < 3; k++) {
+                    box[k] = Math.min(box[k], vertices[v + k]);
+                    box[3 + k] = Math.max(box[3 + k], vertices[v + k]);
+                }
+            }
+        }
+
+        /** The float bounds of every triangle, 6 per triangle, for the BVH build. */
+        float[] triangleBounds() {
+            float[] out = new float[6 * count];
+            final double[] v = vertices;
+            for (int t = 0; t < count; t++) {
+                int a = 6 * corners[3 * t], b = 6 * corners[3 * t + 1], c = 6 * corners[3 * t + 2];
+                for (int k = 0; k < 3; k++) {
+                    double x = v[a + k], y = v[b + k], z = v[c + k];
+                    Bvh.putBounds(out, 6 * t + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
+                }
+            }
+            return out;
+        }
+    }
+
     private static final class Builder {
         final Vertices v;
-        double[] sph = new double[12 * 4], tri = new double[9 * 16], triN = new double[9 * 16], triG = new double[3 * 16];
-        double[] pln = new double[6 * 2], mat = new double[MATERIAL_STRIDE * 4];
-        int[] sphMat = new int[4], triMat = new int[16], plnMat = new int[2];
-        int nSph, nTri, nPln, nMat;
+        double[] sph = new double[12 * 4], pln = new double[6 * 2], mat = new double[MATERIAL_STRIDE * 4];
+        int[] sphMat = new int[4], plnMat = new int[2];
+        int nSph, nPln, nMat;
         final Map<Material, Integer> materialIndex = new IdentityHashMap<>();
+        final List<Mesh> meshList = new ArrayList<>();
+        /** Per model: its meshes, one per distinct surface CMT, built when the model is first placed. */
+        final Map<Group, Map<Affine, Integer>> meshesOf = new IdentityHashMap<>();
+        int[] instMesh = new int[4];
+        double[] instToWorld = new double[48], worldToInst = new double[48];
+        boolean[] instIdentity = new boolean[4];
+        int nInst;
 
         Builder(Vertices v) { this.v = v; }
 
         void add(Group g, Affine parent) {
             boolean top = parent.isIdentity();
-            for (Surface s : g.surfaces()) add(s, top ? s.transform() : parent.times(s.transform()));
+            Affine lastS = null, lastWorld = null;
+            for (Surface s : g.surfaces()) {
+                if (s instanceof Triangle) continue;
+                // consecutive surfaces mostly share one CMT object: compose it once
+                if (s.transform() != lastS) {
+                    lastS = s.transform();
+                    lastWorld = top ? lastS : parent.times(lastS);
+                }
+                if (s instanceof Sphere sp) sphere(sp, lastWorld);
+                else if (s instanceof Plane pl) plane(pl, lastWorld);
+            }
+            for (Map.Entry<Affine, Integer> e : meshes(g).entrySet()) {
+                Affine s = e.getKey();
+                instance(e.getValue(), top ? s : parent.times(s));
+            }
             for (Instance i : g.instances()) add(i.model(), top ? i.transform() : parent.times(i.transform()));
+        }
+
+        /** The meshes of model g, keyed by their CMT in the order first met. */
+        Map<Affine, Integer> meshes(Group g) {
+            Map<Affine, Integer> known = meshesOf.get(g);
+            if (known != null) return known;
+            // pass 1: triangles per distinct CMT; pass 2: fill each mesh (slot = {count, mesh, filled})
+            Map<Affine, int[]> slots = new HashMap<>();
+            List<Affine> order = new ArrayList<>();
+            Affine last = null;
+            int[] slot = null;
+            for (Surface s : g.surfaces()) {
+                if (!(s instanceof Triangle)) continue;
+                if (s.transform() != last) {
+                    last = s.transform();
+                    slot = slots.get(last);
+                    if (slot == null) {
+                        slot = new int[3];
+                        slots.put(last, slot);
+                        order.add(last);
+                    }
+                }
+                slot[0]++;
+            }
+            int[][] corners = new int[order.size()][], material = new int[order.size()][];
+            for (int k = 0; k < order.size(); k++) {
+                int[] sl = slots.get(order.get(k));
+                sl[1] = k;
+                corners[k] = new int[3 * sl[0]];
+                material[k] = new int[sl[0]];
+            }
+            last = null;
+            for (Surface s : g.surfaces()) {
+                if (!(s instanceof Triangle t)) continue;
+                if (t.transform() != last) {
+                    last = t.transform();
+                    slot = slots.get(last);
+                }
+                int k = slot[1], i = slot[2]++;
+                corners[k][3 * i] = t.a();
+                corners[k][3 * i + 1] = t.b();
+                corners[k][3 * i + 2] = t.c();
+                material[k][i] = material(t.material());
+            }
+            Map<Affine, Integer> result = new java.util.LinkedHashMap<>();
+            for (int k = 0; k < order.size(); k++) {
+                result.put(order.get(k), meshList.size());
+                meshList.add(new Mesh(v.sharedArray(), corners[k], material[k], corners[k].length / 3));
+            }
+            meshesOf.put(g, result);
+            return result;
+        }
+
+        void instance(int mesh, Affine toWorld) {
+            if (toWorld.isSingular()) return; // flattened to nothing visible
+            if (instMesh.length == nInst) {
+                int cap = 2 * nInst;
+                instMesh = Arrays.copyOf(instMesh, cap);
+                instToWorld = Arrays.copyOf(instToWorld, 12 * cap);
+                worldToInst = Arrays.copyOf(worldToInst, 12 * cap);
+                instIdentity = Arrays.copyOf(instIdentity, cap);
+            }
+            boolean identity = toWorld.isIdentity();
+            toWorld.copyInto(instToWorld, 12 * nInst);
+            (identity ? toWorld : toWorld.inverse()).copyInto(worldToInst, 12 * nInst);
+            instIdentity[nInst] = identity;
+            instMesh[nInst++] = mesh;
         }
 
         int material(Material m) {
             Integer known = materialIndex.get(m);
             if (known != null) return known;
-            if (mat.length < (nMat + 1) * MATERIAL_STRIDE) mat = java.util.Arrays.copyOf(mat, mat.length * 2);
+            if (mat.length < (nMat + 1) * MATERIAL_STRIDE) mat = Arrays.copyOf(mat, mat.length * 2);
             int o = nMat * MATERIAL_STRIDE;
             put(mat, o, m.ambient());
             put(mat, o + 3, m.diffuse());
@@ -127,20 +389,14 @@ public final class SceneGeometry {
             return nMat++;
         }
 
-        void add(Surface s, Affine m) {
-            if (s instanceof Sphere sp) sphere(sp, m);
-            else if (s instanceof Plane pl) plane(pl, m);
-            else if (s instanceof Triangle t) triangle(t, m);
-        }
-
         void sphere(Sphere s, Affine m) {
             Vec3 c = v.position(s.vertex());
             double r = v.direction(s.vertex()).length();
             Affine unitToWorld = m.times(Affine.translation(c.x(), c.y(), c.z())).times(Affine.scale(r, r, r));
             if (unitToWorld.isSingular()) return; // a radius far below the CMT's scale: nothing to see
             if (sph.length < (nSph + 1) * 12) {
-                sph = java.util.Arrays.copyOf(sph, sph.length * 2);
-                sphMat = java.util.Arrays.copyOf(sphMat, sphMat.length * 2);
+                sph = Arrays.copyOf(sph, sph.length * 2);
+                sphMat = Arrays.copyOf(sphMat, sphMat.length * 2);
             }
             unitToWorld.inverse().copyInto(sph, 12 * nSph);
             sphMat[nSph++] = material(s.material());
@@ -151,46 +407,12 @@ public final class SceneGeometry {
             Vec3 q = m.applyToPoint(v.position(p.vertex()));
             if (n.isZero() || !Double.isFinite(n.x() + n.y() + n.z())) return;
             if (pln.length < (nPln + 1) * 6) {
-                pln = java.util.Arrays.copyOf(pln, pln.length * 2);
-                plnMat = java.util.Arrays.copyOf(plnMat, plnMat.length * 2);
+                pln = Arrays.copyOf(pln, pln.length * 2);
+                plnMat = Arrays.copyOf(plnMat, plnMat.length * 2);
             }
             put(pln, 6 * nPln, q);
             put(pln, 6 * nPln + 3, n);
             plnMat[nPln++] = material(p.material());
-        }
-
-        void triangle(Triangle t, Affine m) {
-            Vec3 a = m.applyToPoint(v.position(t.a())), b = m.applyToPoint(v.position(t.b())),
-                    c = m.applyToPoint(v.position(t.c()));
-            Vec3 facet = b.minus(a).cross(c.minus(a)).normalized();
-            if (facet.isZero() || !Double.isFinite(facet.x() + facet.y() + facet.z())) return;
-            Vec3 da = v.direction(t.a()), db = v.direction(t.b()), dc = v.direction(t.c());
-            boolean curved = !da.isZero() && !db.isZero() && !dc.isZero();
-            Vec3 na = Vec3.ZERO, nb = Vec3.ZERO, nc = Vec3.ZERO;
-            if (curved) {
-                Affine inv = m.isIdentity() ? m : m.inverse();
-                na = inv.applyTransposeToVector(da.normalized()).normalized();
-                nb = inv.applyTransposeToVector(db.normalized()).normalized();
-                nc = inv.applyTransposeToVector(dc.normalized()).normalized();
-                // the facet faces the side its corner normals point to (a mirroring CMT reverses the winding)
-                if (facet.dot(na.plus(nb).plus(nc)) < 0) facet = facet.times(-1);
-            }
-            if (tri.length < (nTri + 1) * 9) {
-                int cap = tri.length / 9 * 2;
-                tri = java.util.Arrays.copyOf(tri, cap * 9);
-                triN = java.util.Arrays.copyOf(triN, cap * 9);
-                triG = java.util.Arrays.copyOf(triG, cap * 3);
-                triMat = java.util.Arrays.copyOf(triMat, cap);
-            }
-            int o = 9 * nTri;
-            put(tri, o, a);
-            put(tri, o + 3, b);
-            put(tri, o + 6, c);
-            put(triN, o, na);
-            put(triN, o + 3, nb);
-            put(triN, o + 6, nc);
-            put(triG, 3 * nTri, facet);
-            triMat[nTri++] = material(t.material());
         }
 
         static void put(double[] a, int o, Vec3 p) {

@@ -134,8 +134,9 @@ public final class Main implements Callable<Integer> {
         if (stats) {
             RayStats r = renderer.lastStats();
             err.printf("rt: %d lines read in %.1f ms%n", read.lines(), readNanos / 1e6);
-            err.printf("rt: %d primitives, %d BVH nodes built in %.1f ms (scene set-up %.1f ms)%n",
-                    renderer.primitiveCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,
+            err.printf("rt: %d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
+                    + " (scene set-up %.1f ms)%n", renderer.primitiveCount(), renderer.storedTriangleCount(),
+                    renderer.meshInstanceCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,
                     (renderStart - compileStart) / 1e6);
             err.printf("rt: rays: %d primary, %d shadow, %d reflection%n", r.primary(), r.shadow(), r.reflection());
             err.printf("rt: render %.1f ms with %d threads, %.2f M rays/s%n", renderNanos / 1e6, threads,

@@ -36,7 +36,13 @@ public final class Renderer {
     }
 
     public RenderOptions options() { return options; }
-    public int primitiveCount() { return data.geometry.boundedCount() + data.geometry.planeCount(); }
+    /** Spheres, placed triangles (every instance's copies) and planes. */
+    public long primitiveCount() {
+        return data.geometry.sphereCount() + data.geometry.placedTriangleCount() + data.geometry.planeCount();
+    }
+    /** Triangles stored once per mesh, however often placed. */
+    public long storedTriangleCount() { return data.geometry.storedTriangleCount(); }
+    public int meshInstanceCount() { return data.geometry.instanceCount(); }
     public int bvhNodeCount() { return data.bvh == null ? 0 : data.bvh.nodeCount(); }
     public long bvhBuildNanos() { return data.bvhBuildNanos; }
     /** The rays cast by the last completed render. */

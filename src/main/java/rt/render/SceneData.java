@@ -2,7 +2,7 @@ package rt.render;
 
 import java.util.ArrayList;
 import java.util.List;
-import rt.accel.Bvh;
+import rt.accel.Acceleration;
 import rt.accel.Intersector;
 import rt.accel.SceneGeometry;
 import rt.scene.Light;
@@ -17,7 +17,7 @@ import rt.scene.Settings;
  */
 final class SceneData {
     final SceneGeometry geometry;
-    final Bvh bvh;
+    final Acceleration bvh;
     final boolean precise, diffuse, specular, shadows;
     final double ambient;
     final long maxDepth;

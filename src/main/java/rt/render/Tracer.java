@@ -23,6 +23,8 @@ final class Tracer {
     private final SceneData s;
     private final Intersector isect;
     private final Hit hit = new Hit();
+    /** Scratch for {@link SceneGeometry#triangleNormals}: facet normal, then three corner normals. */
+    private final double[] triangleNormals = new double[12];
     long primaryRays, shadowRays, reflectionRays;
 
     Tracer(SceneData s) {
@@ -77,20 +79,19 @@ final class Tracer {
                 material = g.planeMaterial[hit.index];
             }
             default -> {
-                int i = hit.index;
-                gx = g.triangleFacet[3 * i];
-                gy = g.triangleFacet[3 * i + 1];
-                gz = g.triangleFacet[3 * i + 2];
-                double[] n = g.triangleNormals;
-                int o = 9 * i;
-                if (n[o] == 0 && n[o + 1] == 0 && n[o + 2] == 0) { // flat
+                final double[] n = triangleNormals;
+                g.triangleNormals(hit.instance, hit.index, n);
+                gx = n[0];
+                gy = n[1];
+                gz = n[2];
+                if (n[3] == 0 && n[4] == 0 && n[5] == 0) { // flat
                     nx = gx;
                     ny = gy;
                     nz = gz;
                 } else { // curved: the linear blend of the unit corner normals
-                    nx = hit.wa * n[o] + hit.wb * n[o + 3] + hit.wc * n[o + 6];
-                    ny = hit.wa * n[o + 1] + hit.wb * n[o + 4] + hit.wc * n[o + 7];
-                    nz = hit.wa * n[o + 2] + hit.wb * n[o + 5] + hit.wc * n[o + 8];
+                    nx = hit.wa * n[3] + hit.wb * n[6] + hit.wc * n[9];
+                    ny = hit.wa * n[4] + hit.wb * n[7] + hit.wc * n[10];
+                    nz = hit.wa * n[5] + hit.wb * n[8] + hit.wc * n[11];
                     if (s.precise) { // classic Phong shading; reference mode keeps the blend's length
                         double inv = 1 / Math.sqrt(nx * nx + ny * ny + nz * nz);
                         nx *= inv;
@@ -98,7 +99,7 @@ final class Tracer {
                         nz *= inv;
                     }
                 }
-                material = g.triangleMaterial[i];
+                material = g.triangleMaterial(hit.instance, hit.index);
             }
         }
         // two-sided surfaces: both normals face the incoming ray

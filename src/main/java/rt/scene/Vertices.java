@@ -22,6 +22,13 @@ public final class Vertices {
 
     public Vec3 direction(int i) { return new Vec3(data[6 * i + 3], data[6 * i + 4], data[6 * i + 5]); }
 
+    /**
+     * The backing array itself, six doubles a vertex (x y z dx dy dz), shared rather than
+     * copied so that the renderer's meshes need no second copy of a million vertices. Read
+     * it; never write to it.
+     */
+    public double[] sharedArray() { return data; }
+
     /** Component k (0–5: x y z dx dy dz) of vertex i, without allocating. */
     public double component(int i, int k) { return data[6 * i + k]; }
 }
