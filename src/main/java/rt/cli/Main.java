@@ -45,7 +45,7 @@ public final class Main implements Callable<Integer> {
     private Path output;
 
     @Option(names = "--size", paramLabel = "WxH", converter = SizeConverter.class, description = "image size (default: 512x512)")
-    private int[] size = {512, 512};
+    Size size = new Size(512, 512);
 
     @Option(names = "--threads", paramLabel = "N", description = "render threads (default: all cores, ${DEFAULT-VALUE}); the image is the same for any N")
     private int threads = Runtime.getRuntime().availableProcessors();
@@ -116,7 +116,7 @@ public final class Main implements Callable<Integer> {
             return ExitCode.INPUT_REJECTED;
         }
 
-        RenderOptions options = new RenderOptions(size[0], size[1], samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads);
+        RenderOptions options = new RenderOptions(size.width(), size.height(), samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads);
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         long renderStart = System.nanoTime();
@@ -224,14 +224,17 @@ public final class Main implements Callable<Integer> {
     }
 
     /** Parses {@code WxH}. */
-    static final class SizeConverter implements CommandLine.ITypeConverter<int[]> {
+    /** An image size; not an int[], which picocli would take for a multi-value option and fail to convert. */
+    record Size(int width, int height) {}
+
+    static final class SizeConverter implements CommandLine.ITypeConverter<Size> {
         @Override
-        public int[] convert(String value) {
+        public Size convert(String value) {
             String[] parts = value.toLowerCase(java.util.Locale.ROOT).split("x");
             try {
                 if (parts.length == 2) {
                     int w = Integer.parseInt(parts[0].trim()), h = Integer.parseInt(parts[1].trim());
-                    if (w >= 1 && h >= 1 && (long) w * h <= 1L << 28) return new int[] {w, h};
+                    if (w >= 1 && h >= 1 && (long) w * h <= 1L << 28) return new Size(w, h);
                 }
             } catch (NumberFormatException ignored) {
                 // reported below

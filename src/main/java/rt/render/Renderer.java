@@ -30,8 +30,11 @@ public final class Renderer {
     private final RenderOptions options;
     private volatile RayStats lastStats = new RayStats(0, 0, 0);
 
-    public Renderer(Scene scene, RenderOptions options) {
-        this.data = new SceneData(scene, options.mode());
+    public Renderer(Scene scene, RenderOptions options) { this(scene, options, true); }
+
+    /** {@code skipWork = false}: the brute-force path that tests compare the skips against. */
+    Renderer(Scene scene, RenderOptions options, boolean skipWork) {
+        this.data = new SceneData(scene, options.mode(), skipWork);
         this.options = options;
     }
 

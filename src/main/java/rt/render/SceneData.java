@@ -27,8 +27,17 @@ final class SceneData {
     final double[] lightVector;
     final double[] lightIntensity;
     final long bvhBuildNanos;
+    /**
+     * True except in tests: false casts every ray the work-skipping rules avoid (shadow
+     * rays that cannot matter, mirror rays of k_s = 0, lights of intensity 0, the light
+     * loop of an ambient-only scene) and ignores the result, to prove the skips change no byte.
+     */
+    final boolean skipWork;
 
-    SceneData(Scene scene, Mode mode) {
+    SceneData(Scene scene, Mode mode) { this(scene, mode, true); }
+
+    SceneData(Scene scene, Mode mode, boolean skipWork) {
+        this.skipWork = skipWork;
         geometry = SceneGeometry.of(scene);
         long start = System.nanoTime();
         bvh = Intersector.accelerate(geometry);
@@ -41,7 +50,7 @@ final class SceneData {
         ambient = st.ambient();
         maxDepth = Math.min(st.mirrorDepth(), Renderer.MAX_MIRROR_DEPTH);
         List<Light> lit = new ArrayList<>(); // a loop, not a stream: streams cost class loading at start-up
-        for (Light l : scene.lights()) if (l.intensity() > 0) lit.add(l);
+        for (Light l : scene.lights()) if (l.intensity() > 0 || !skipWork) lit.add(l);
         lightCount = lit.size();
         lightIsPoint = new boolean[lightCount];
         lightVector = new double[3 * lightCount];

@@ -118,7 +118,7 @@ final class Tracer {
         double r = m[mo] * ambient, gr = m[mo + 1] * ambient, b = m[mo + 2] * ambient;
         final double ksr = m[mo + 6], ksg = m[mo + 7], ksb = m[mo + 8];
 
-        if (s.lightCount > 0 && (s.diffuse || s.specular)) {
+        if (s.lightCount > 0 && (s.diffuse || s.specular || !s.skipWork)) { // ambient only: no loop
             double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
             double vx = -dx / dlen, vy = -dy / dlen, vz = -dz / dlen;
             double offset = RELATIVE_OFFSET * Math.max(1, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))));
@@ -141,10 +141,13 @@ final class Tracer {
                     lz = s.lightVector[lo + 2];
                 }
                 double nl = nx * lx + ny * ly + nz * lz;
-                if (!(nl > 0)) continue;
-                if (s.shadows && shadowed(x, y, z, gx, gy, gz, lx, ly, lz, toLightX, toLightY, toLightZ, point, offset)) {
+                boolean faces = nl > 0;
+                if (!faces && s.skipWork) continue; // n·l ≤ 0: no contribution, so no shadow ray
+                if ((s.shadows || !s.skipWork)
+                        && shadowed(x, y, z, gx, gy, gz, lx, ly, lz, toLightX, toLightY, toLightZ, point, offset) && s.shadows) {
                     continue;
                 }
+                if (!faces) continue;
                 double intensity = s.lightIntensity[L];
                 if (s.diffuse) {
                     double k = intensity * nl;
@@ -167,7 +170,7 @@ final class Tracer {
         }
 
         double ks = Math.max(ksr, Math.max(ksg, ksb));
-        if (depth < s.maxDepth && ks > 0 && weight * ks >= NEGLIGIBLE_WEIGHT) {
+        if (depth < s.maxDepth && (ks > 0 || !s.skipWork) && (ks == 0 || weight * ks >= NEGLIGIBLE_WEIGHT)) {
             // r = d − 2(d·n)n with the unit shading normal and unit d
             double nlen = Math.sqrt(nx * nx + ny * ny + nz * nz);
             double ux = nx / nlen, uy = ny / nlen, uz = nz / nlen;

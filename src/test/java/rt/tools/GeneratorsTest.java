@@ -1,0 +1,150 @@
+package rt.tools;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.BufferedReader;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.io.StringReader;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.util.HashMap;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import rt.accel.SceneGeometry;
+import rt.parse.ReadResult;
+import rt.parse.SceneReader;
+import rt.scene.Triangle;
+import rt.scene.Vertices;
+
+class GeneratorsTest {
+    static String generate(String... args) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+        int rc = Generate.run(args, new PrintStream(out), new PrintStream(err));
+        assertThat(rc).as(err.toString()).isZero();
+        return out.toString(StandardCharsets.US_ASCII);
+    }
+
+    static ReadResult read(String text) {
+        ReadResult r = SceneReader.read(text);
+        assertThat(r.diagnostics()).isEmpty();
+        return r;
+    }
+
+    @Test
+    void checkerboardHasTwoTrianglesPerSquare() {
+        SceneGeometry g = SceneGeometry.of(read(generate("checkerboard", "7")).scene());
+        assertThat(g.placedTriangleCount()).isEqualTo(2 * 7 * 7);
+        assertThat(g.sphereCount()).isEqualTo(1);
+    }
+
+    @Test
+    void tessellatedSphereIsClosedWithTrueNormals() {
+        ReadResult r = read(generate("sphere", "5000"));
+        var triangles = r.scene().root().surfaces().stream().filter(s -> s instanceof Triangle).map(s -> (Triangle) s).toList();
+        assertThat(triangles.size()).isBetween(4000, 6000);
+        Vertices v = r.scene().vertices();
+        Map<Long, Integer> edges = new HashMap<>();
+        for (Triangle t : triangles) {
+            int[] c = {t.a(), t.b(), t.c()};
+            for (int k = 0; k < 3; k++) {
+                int p = c[k], q = c[(k + 1) % 3];
+                edges.merge(((long) Math.min(p, q) << 32) | Math.max(p, q), 1, Integer::sum);
+                // on the unit sphere, the normal is the position
+                assertThat(v.position(p).length()).isCloseTo(1, org.assertj.core.api.Assertions.within(1e-5));
+                assertThat(v.direction(p).minus(v.position(p)).length()).isLessThan(1e-5);
+            }
+            // wound outwards: the facet normal points away from the centre
+            var a = v.position(t.a());
+            assertThat(v.position(t.b()).minus(a).cross(v.position(t.c()).minus(a)).dot(a)).isPositive();
+        }
+        assertThat(edges.values()).allMatch(n -> n == 2); // closed: every edge shared by exactly two triangles
+    }
+
+    @Test
+    void randomScenesDependOnlyOnTheSeed() {
+        assertThat(generate("spheres", "50", "3")).isEqualTo(generate("spheres", "50", "3"));
+        assertThat(generate("spheres", "50", "3")).isNotEqualTo(generate("spheres", "50", "4"));
+        assertThat(SceneGeometry.of(read(generate("spheres", "50", "3")).scene()).sphereCount()).isEqualTo(50);
+    }
+
+    @Test
+    void instanceGridSharesOneMesh() {
+        SceneGeometry g = SceneGeometry.of(read(generate("instances", "5", "200", "1")).scene());
+        assertThat(g.instanceCount()).isEqualTo(25);
+        assertThat(g.meshCount()).isEqualTo(1);
+        assertThat(g.placedTriangleCount()).isEqualTo(25 * g.storedTriangleCount());
+    }
+
+    @Test
+    void badArgumentsAreUsageErrors() {
+        PrintStream nul = new PrintStream(new ByteArrayOutputStream());
+        assertThat(Generate.run(new String[] {"checkerboard", "x"}, nul, nul)).isEqualTo(2);
+        assertThat(Generate.run(new String[] {"teapot", "3"}, nul, nul)).isEqualTo(2);
+        assertThat(Generate.run(new String[] {"sphere", "0"}, nul, nul)).isEqualTo(2);
+    }
+
+    @Test
+    void fixedPointNumbersAreExactAndShort() {
+        StringBuilder b = new StringBuilder();
+        for (double d : new double[] {0, -0.5, 2, 1e-7, -1234.000001, 0.1}) {
+            SceneText.appendFixed(b, d);
+            b.append(' ');
+        }
+        assertThat(b.toString()).isEqualTo("0 -0.5 2 0 -1234.000001 0.1 ");
+    }
+
+    static String convert(String obj) throws IOException {
+        ObjToRts c = new ObjToRts();
+        c.read(new BufferedReader(new StringReader(obj)));
+        StringWriter w = new StringWriter();
+        SceneText s = new SceneText(w);
+        c.write(s);
+        s.flush();
+        return w.toString();
+    }
+
+    static final String CUBE_QUADS = """
+            v 0 0 0
+            v 1 0 0
+            v 1 1 0
+            v 0 1 0
+            v 0 0 1
+            v 1 0 1
+            v 1 1 1
+            v 0 1 1
+            f 1 4 3 2
+            f 5 6 7 8
+            f 1 2 6 5
+            f 2 3 7 6
+            f 3 4 8 7
+            f 4 1 5 8
+            """;
+
+    @Test
+    void objQuadsAreTriangulatedWithComputedVertexNormals() throws IOException {
+        ReadResult r = read(convert(CUBE_QUADS));
+        SceneGeometry g = SceneGeometry.of(r.scene());
+        assertThat(g.placedTriangleCount()).isEqualTo(12);
+        Vertices v = r.scene().vertices();
+        assertThat(v.count()).isEqualTo(8);
+        for (int i = 0; i < 8; i++) {
+            // a cube corner's averaged normal points out along the diagonal from the centre
+            var out = v.position(i).minus(new rt.math.Vec3(0.5, 0.5, 0.5)).normalized();
+            assertThat(v.direction(i).length()).isCloseTo(1, org.assertj.core.api.Assertions.within(1e-5)); // 6 decimals
+            assertThat(v.direction(i).dot(out)).isGreaterThan(0.5);
+        }
+    }
+
+    @Test
+    void objNormalsAndNegativeIndicesAreKept() throws IOException {
+        String obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nf -3/1/1 -2/1/1 -1/1/1\nf 1//1 2//1 3//1 9//1\n";
+        ObjToRts c = new ObjToRts();
+        c.read(new BufferedReader(new StringReader(obj)));
+        assertThat(c.triangleCount()).isEqualTo(1);
+        assertThat(c.skippedFaces()).isEqualTo(1); // vertex 9 does not exist
+        ReadResult r = read(convert(obj));
+        assertThat(r.scene().vertices().direction(0)).isEqualTo(new rt.math.Vec3(0, 0, 1));
+    }
+}
