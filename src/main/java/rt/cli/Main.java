@@ -120,7 +120,15 @@ public final class Main implements Callable<Integer> {
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         long renderStart = System.nanoTime();
-        Image image = renderer.render(read.scene().camera());
+        Image image;
+        if (Terminal.isTerminal(2)) {
+            int tiles = Renderer.tileCount(options.width(), options.height());
+            ProgressBar bar = new ProgressBar(err, tiles);
+            image = renderer.render(read.scene().camera(), options.width(), options.height(), options.samples(), () -> false, bar);
+            bar.finish();
+        } else {
+            image = renderer.render(read.scene().camera());
+        }
         long renderNanos = System.nanoTime() - renderStart;
 
         try (OutputStream out = output == null

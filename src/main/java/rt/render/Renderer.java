@@ -48,6 +48,11 @@ public final class Renderer {
     public int meshInstanceCount() { return data.geometry.instanceCount(); }
     public int bvhNodeCount() { return data.bvh == null ? 0 : data.bvh.nodeCount(); }
     public long bvhBuildNanos() { return data.bvhBuildNanos; }
+    /** The number of tiles a render of this size has: the total that {@code tileDone} counts up to. */
+    public static int tileCount(int width, int height) {
+        return ((width + TILE - 1) / TILE) * ((height + TILE - 1) / TILE);
+    }
+
     /** The rays cast by the last completed render. */
     public RayStats lastStats() { return lastStats; }
 
