@@ -66,7 +66,8 @@ public final class Intersector {
         return new Acceleration(top, meshes);
     }
 
-    private void setRay(double ox, double oy, double oz, double dx, double dy, double dz) {
+    /** Makes (o, d) the current ray; package-private for the micro-benchmarks of the single tests. */
+    void setRay(double ox, double oy, double oz, double dx, double dy, double dz) {
         this.ox = ox;
         this.oy = oy;
         this.oz = oz;
@@ -303,7 +304,7 @@ public final class Intersector {
         }
     }
 
-    private boolean boxHit(float[] b, int o, double tMin, double tMax) {
+    boolean boxHit(float[] b, int o, double tMin, double tMax) {
         // slab test; a NaN from 0·∞ (ray in a slab's plane) fails both comparisons and is ignored
         double t0 = (b[o] - ox) * ix, t1 = (b[o + 3] - ox) * ix;
         if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
