@@ -19,7 +19,9 @@ RT = ["java", "-jar", JAR]
 
 
 def sh(cmd, stdin=None, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL):
-    with open(stdin, "rb") if stdin else subprocess.DEVNULL as i:
+    if stdin is None:
+        return subprocess.run(cmd, stdin=subprocess.DEVNULL, stdout=stdout, stderr=stderr)
+    with open(stdin, "rb") as i:
         return subprocess.run(cmd, stdin=i, stdout=stdout, stderr=stderr)
 
 
@@ -62,7 +64,7 @@ def stats(scene, extra=()):
     log = os.path.join(OUT, "gc.log")
     if os.path.exists(log):
         os.remove(log)
-    r = sh(["java", f"-Xlog:gc:file={log}", "-jar", JAR, "--stats", *extra], scene, stderr=subprocess.PIPE)
+    r = sh(["java", f"-Xlog:gc,gc+heap+exit:file={log}", "-jar", JAR, "--stats", *extra], scene, stderr=subprocess.PIPE)
     err = r.stderr.decode()
     f = {}
     m = re.search(r"(\d+) primitives \((\d+) triangles stored, (\d+) mesh instances\), (\d+) BVH nodes built in ([\d.]+) ms", err)
@@ -71,11 +73,15 @@ def stats(scene, extra=()):
     f["render"], f["mrays"] = float(m[1]), float(m[2])
     m = re.search(r"(\d+) lines read in ([\d.]+) ms", err)
     f["read"] = float(m[2])
+    text = open(log).read() if os.path.exists(log) else ""
+    # heap in use: the most before any GC, or at exit; live: the most left after any GC
     before, after = [0], [0]
-    for a, b in re.findall(r"(\d+)M->(\d+)M", open(log).read() if os.path.exists(log) else ""):
+    for a, b in re.findall(r"(\d+)M->(\d+)M", text):
         before.append(int(a))
         after.append(int(b))
-    f["heap"], f["live"] = max(before), max(after)
+    m = re.search(r"garbage-first heap\s+total \d+K, used (\d+)K", text)
+    at_exit = int(m[1]) // 1024 if m else 0
+    f["heap"], f["live"] = max(max(before), at_exit), max(after)
     return f
 
 
@@ -96,12 +102,12 @@ def suite(args):
     med = medians(cmds, args.runs)
     fl = med.pop("JVM floor (ImageIO, empty PNG)")
     print(f"JVM floor: {fl:.3f} s (median of {args.runs})\n")
-    print("| scene | placed primitives | stored triangles | whole process (s) | ÷ floor | read (ms) | BVH build (ms) | render (ms) | M rays/s | heap peak / live (MB) |")
+    print("| scene | placed primitives | stored triangles | whole process (s) | ÷ floor | read (ms) | BVH build (ms) | render (ms) | M rays/s | heap peak / max live after GC (MB) |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for k, path in scenes.items():
         f = stats(path)
         print(f"| {k} | {f['prims']} | {f['stored']} | {med[k]:.2f} | {med[k] / fl:.2f} | {f['read']:.0f} | {f['bvh']:.0f} |"
-              f" {f['render']:.0f} | {f['mrays']:.2f} | {f['heap']} / {f['live']} |")
+              f" {f['render']:.0f} | {f['mrays']:.2f} | {f['heap']} / {f['live'] or 'no GC'} |")
         sys.stdout.flush()
 
 

@@ -119,7 +119,8 @@ public final class Bvh {
         Builder(float[] bounds, int[] order, int n) {
             this.bounds = bounds;
             this.order = order;
-            int cap = Math.max(4, n); // grows if needed: a typical SAH tree has about n nodes
+            // grows if needed: with leaves of up to 4 a tree has about 0.6 n nodes
+            int cap = Math.max(16, (int) Math.min(Integer.MAX_VALUE / 6, 2L * n / 3));
             box = new float[6 * cap];
             link = new int[cap];
             info = new int[cap];

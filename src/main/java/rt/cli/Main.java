@@ -119,15 +119,19 @@ public final class Main implements Callable<Integer> {
         RenderOptions options = new RenderOptions(size.width(), size.height(), samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads);
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
+        rt.scene.Camera camera = read.scene().camera();
+        int lines = read.lines();
+        read = null; // the renderer keeps what it needs: let the scene model go before the BVH build
+        renderer.prepare();
         long renderStart = System.nanoTime();
         Image image;
         if (Terminal.isTerminal(2)) {
             int tiles = Renderer.tileCount(options.width(), options.height());
             ProgressBar bar = new ProgressBar(err, tiles);
-            image = renderer.render(read.scene().camera(), options.width(), options.height(), options.samples(), () -> false, bar);
+            image = renderer.render(camera, options.width(), options.height(), options.samples(), () -> false, bar);
             bar.finish();
         } else {
-            image = renderer.render(read.scene().camera());
+            image = renderer.render(camera);
         }
         long renderNanos = System.nanoTime() - renderStart;
 
@@ -141,7 +145,7 @@ public final class Main implements Callable<Integer> {
         }
         if (stats) {
             RayStats r = renderer.lastStats();
-            err.printf("rt: %d lines read in %.1f ms%n", read.lines(), readNanos / 1e6);
+            err.printf("rt: %d lines read in %.1f ms%n", lines, readNanos / 1e6);
             err.printf("rt: %d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
                     + " (scene set-up %.1f ms)%n", renderer.primitiveCount(), renderer.storedTriangleCount(),
                     renderer.meshInstanceCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,

@@ -46,8 +46,14 @@ public final class Renderer {
     /** Triangles stored once per mesh, however often placed. */
     public long storedTriangleCount() { return data.geometry.storedTriangleCount(); }
     public int meshInstanceCount() { return data.geometry.instanceCount(); }
-    public int bvhNodeCount() { return data.bvh == null ? 0 : data.bvh.nodeCount(); }
-    public long bvhBuildNanos() { return data.bvhBuildNanos; }
+    public int bvhNodeCount() { return data.acceleration().nodeCount(); }
+    public long bvhBuildNanos() { prepare(); return data.bvhBuildNanos(); }
+
+    /**
+     * Builds the BVHs now (the first render does it otherwise). Callers with a big scene can
+     * drop their references to the {@link Scene} first: the renderer keeps none.
+     */
+    public void prepare() { data.acceleration(); }
     /** The number of tiles a render of this size has: the total that {@code tileDone} counts up to. */
     public static int tileCount(int width, int height) {
         return ((width + TILE - 1) / TILE) * ((height + TILE - 1) / TILE);

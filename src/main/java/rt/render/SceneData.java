@@ -17,7 +17,7 @@ import rt.scene.Settings;
  */
 final class SceneData {
     final SceneGeometry geometry;
-    final Acceleration bvh;
+    private volatile Acceleration bvh;
     final boolean precise, diffuse, specular, shadows;
     final double ambient;
     final long maxDepth;
@@ -26,7 +26,7 @@ final class SceneData {
     /** Per light: the position of a point light, the unit direction towards a directional one. */
     final double[] lightVector;
     final double[] lightIntensity;
-    final long bvhBuildNanos;
+    private long bvhBuildNanos;
     /**
      * True except in tests: false casts every ray the work-skipping rules avoid (shadow
      * rays that cannot matter, mirror rays of k_s = 0, lights of intensity 0, the light
@@ -39,9 +39,6 @@ final class SceneData {
     SceneData(Scene scene, Mode mode, boolean skipWork) {
         this.skipWork = skipWork;
         geometry = SceneGeometry.of(scene);
-        long start = System.nanoTime();
-        bvh = Intersector.accelerate(geometry);
-        bvhBuildNanos = System.nanoTime() - start;
         Settings st = scene.settings();
         precise = mode == Mode.PRECISE;
         diffuse = st.diffuse();
@@ -70,4 +67,25 @@ final class SceneData {
             }
         }
     }
+
+    /**
+     * The BVHs, built on first use rather than with the rest: by then the caller can have
+     * let go of the {@link Scene} (whose surface records a big mesh no longer needs), so
+     * the build's scratch memory does not add to theirs.
+     */
+    Acceleration acceleration() {
+        Acceleration a = bvh;
+        if (a != null) return a;
+        synchronized (this) {
+            if (bvh == null) {
+                long start = System.nanoTime();
+                bvh = Intersector.accelerate(geometry);
+                bvhBuildNanos = System.nanoTime() - start;
+            }
+            return bvh;
+        }
+    }
+
+    /** Time the BVH build took (0 before it). */
+    synchronized long bvhBuildNanos() { return bvhBuildNanos; }
 }

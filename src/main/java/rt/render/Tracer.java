@@ -29,7 +29,7 @@ final class Tracer {
 
     Tracer(SceneData s) {
         this.s = s;
-        this.isect = new Intersector(s.geometry, s.bvh);
+        this.isect = new Intersector(s.geometry, s.acceleration());
     }
 
     /** Colour of the ray o + t·d (t > 0) at recursion depth 0 into out[0..2]. */
