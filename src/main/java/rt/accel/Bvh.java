@@ -31,6 +31,8 @@ public final class Bvh {
     static final int LEAF_AT_ONCE = 4;
     static final int MAX_DEPTH = 60;
     static final int PARALLEL_BUILD = 50_000;
+    /** Ranges above this many boxes choose their split from a sample of about {@link #SAMPLES}. */
+    static final int SAMPLED_ABOVE = 1 << 15, SAMPLES = 1 << 13;
 
     final float[] box;
     final int[] link;
@@ -110,6 +112,7 @@ public final class Bvh {
         int[] link, info;
         int nodes;
         int splitAxis;
+        double bestCost;
         // scratch for binning: per bin the box bounds and the centroid bounds
         final float[] binBox = new float[6 * BINS], binCentroids = new float[6 * BINS];
         final int[] binCount = new int[BINS];
@@ -189,14 +192,45 @@ public final class Bvh {
                 bound(mid, to, rb, rc);
                 return mid;
             }
+            final float lo = cb[ax];
+            final double scale = BINS / (double) extent;
+            // a big range is binned from a sample (the SAH costs hardly change), and the
+            // partition pass then bounds the children exactly
+            int stride = n > SAMPLED_ABOVE ? n / SAMPLES : 1;
+            int split = sweep(from, to, ax, lo, scale, stride);
+            if (split < 0 && stride > 1) split = sweep(from, to, ax, lo, scale, stride = 1);
+            if (split < 0) return -1;
+            if (stride > 1) return partitionBounding(from, to, ax, lo, scale, split, lb, lc, rb, rc);
+            double parentArea = area(nb, 0);
+            // SAH: traversal cost 1 against intersecting every primitive of a leaf
+            double splitCost = 1 + (parentArea > 0 ? bestCost / parentArea : n);
+            if (n <= MAX_LEAF && splitCost >= n) return -1;
+
+            empty(lb, 0);
+            empty(lc, 0);
+            empty(rb, 0);
+            empty(rc, 0);
+            for (int k = 0; k < BINS; k++) {
+                if (binCount[k] == 0) continue;
+                grow(k <= split ? lb : rb, 0, binBox, 6 * k);
+                grow(k <= split ? lc : rc, 0, binCentroids, 6 * k);
+            }
+            return partition(from, to, ax, lo, scale, split);
+        }
+
+        /**
+         * Bins every {@code stride}-th box of order[from, to) and returns the bin after which
+         * the split is cheapest by SAH (its cost in {@link #bestCost}), or −1 if none splits.
+         */
+        int sweep(int from, int to, int ax, float lo, double scale, int stride) {
             Arrays.fill(binCount, 0);
             for (int k = 0; k < BINS; k++) {
                 empty(binBox, 6 * k);
                 empty(binCentroids, 6 * k);
             }
-            final float lo = cb[ax];
-            final double scale = BINS / (double) extent;
-            binAll(from, to, ax, lo, scale);
+            binAll(from, to, stride, ax, lo, scale);
+            int n = 0;
+            for (int k = 0; k < BINS; k++) n += binCount[k];
             // sweep from the right, then from the left, for the cheapest split
             float[] acc = new float[6];
             empty(acc, 0);
@@ -221,30 +255,16 @@ public final class Bvh {
                     split = k;
                 }
             }
-            if (split < 0) return -1;
-            double parentArea = area(nb, 0);
-            // SAH: traversal cost 1 against intersecting every primitive of a leaf
-            double splitCost = 1 + (parentArea > 0 ? best / parentArea : n);
-            if (n <= MAX_LEAF && splitCost >= n) return -1;
-
-            empty(lb, 0);
-            empty(lc, 0);
-            empty(rb, 0);
-            empty(rc, 0);
-            for (int k = 0; k < BINS; k++) {
-                if (binCount[k] == 0) continue;
-                grow(k <= split ? lb : rb, 0, binBox, 6 * k);
-                grow(k <= split ? lc : rc, 0, binCentroids, 6 * k);
-            }
-            return partition(from, to, ax, lo, scale, split);
+            bestCost = best;
+            return split;
         }
 
         // The two passes over a node's boxes are methods of their own, so the JIT compiles
         // them early (they are called once per node) rather than only by on-stack replacement.
 
-        void binAll(int from, int to, int ax, float lo, double scale) {
+        void binAll(int from, int to, int stride, int ax, float lo, double scale) {
             final float[] bd = bounds;
-            for (int i = from; i < to; i++) {
+            for (int i = from; i < to; i += stride) {
                 int p = 6 * i;
                 int k = bin(bd[p + ax] + bd[p + 3 + ax], lo, scale);
                 binCount[k]++;
@@ -261,6 +281,30 @@ public final class Bvh {
                 if (bin(bd[6 * mid + ax] + bd[6 * mid + 3 + ax], lo, scale) <= split) {
                     mid++;
                 } else {
+                    swap(mid, end--);
+                }
+            }
+            return mid;
+        }
+
+        /** {@link #partition}, growing the children's box and centroid bounds on the way. */
+        int partitionBounding(int from, int to, int ax, float lo, double scale, int split,
+                float[] lb, float[] lc, float[] rb, float[] rc) {
+            empty(lb, 0);
+            empty(lc, 0);
+            empty(rb, 0);
+            empty(rc, 0);
+            final float[] bd = bounds;
+            int mid = from, end = to - 1;
+            while (mid <= end) {
+                int p = 6 * mid;
+                if (bin(bd[p + ax] + bd[p + 3 + ax], lo, scale) <= split) {
+                    grow(lb, 0, bd, p);
+                    growCentroid(lc, 0, bd, p);
+                    mid++;
+                } else {
+                    grow(rb, 0, bd, p);
+                    growCentroid(rc, 0, bd, p);
                     swap(mid, end--);
                 }
             }
