@@ -356,8 +356,10 @@ public final class Intersector {
         }
         double q = -(b + Math.copySign(Math.sqrt(disc), b));
         double c = ff - 1;
-        double s0 = q, s1 = q != 0 ? c / q : 0;
-        if (s0 > s1) { double s = s0; s0 = s1; s1 = s; }
+        double r = q != 0 ? c / q : 0;
+        // min/max rather than a compare-and-swap: which root is nearer depends on the ray, and
+        // a branch the JIT saw go one way only in the first tiles costs a deoptimisation later
+        double s0 = Math.min(q, r), s1 = Math.max(q, r);
         double t0 = s0 / len, t1 = s1 / len;
         if (t0 > tMin && t0 < tMax) return t0;
         if (t1 > tMin && t1 < tMax) return t1;

@@ -92,27 +92,27 @@ public final class SceneReader {
             return;
         }
         char a = (char) (in.byteAt(0, 0) & 0xff), b = (char) (in.byteAt(0, 1) & 0xff);
-        switch (String.valueOf(new char[] {a, b})) { // not "" + a + b: its invokedynamic bootstrap costs ms at start-up
-            case "vv" -> vertex(line);
-            case "am" -> colourLine(line, "am", 0);
-            case "dm" -> colourLine(line, "dm", 1);
-            case "sm" -> specular(line);
-            case "ts" -> triangle(line);
-            case "ss" -> sphere(line);
-            case "ps" -> plane(line);
-            case "se" -> settings(line);
-            case "pl" -> light(line, false);
-            case "dl" -> light(line, true);
-            case "cc" -> camera(line);
-            case "tx" -> translate(line);
-            case "rx" -> rotate(line);
-            case "hx" -> matrix(line);
-            case "ux" -> undoTransform(line);
-            case "ix" -> clearTransform(line);
-            case "so" -> startModel(line);
-            case "eo" -> endModel(line);
-            case "io" -> instance(line);
-            case "rv" -> rebase(line);
+        switch (a << 8 | b) { // the two letters as one int: no String per line
+            case 'v' << 8 | 'v' -> vertex(line);
+            case 'a' << 8 | 'm' -> colourLine(line, "am", 0);
+            case 'd' << 8 | 'm' -> colourLine(line, "dm", 1);
+            case 's' << 8 | 'm' -> specular(line);
+            case 't' << 8 | 's' -> triangle(line);
+            case 's' << 8 | 's' -> sphere(line);
+            case 'p' << 8 | 's' -> plane(line);
+            case 's' << 8 | 'e' -> settings(line);
+            case 'p' << 8 | 'l' -> light(line, false);
+            case 'd' << 8 | 'l' -> light(line, true);
+            case 'c' << 8 | 'c' -> camera(line);
+            case 't' << 8 | 'x' -> translate(line);
+            case 'r' << 8 | 'x' -> rotate(line);
+            case 'h' << 8 | 'x' -> matrix(line);
+            case 'u' << 8 | 'x' -> undoTransform(line);
+            case 'i' << 8 | 'x' -> clearTransform(line);
+            case 's' << 8 | 'o' -> startModel(line);
+            case 'e' << 8 | 'o' -> endModel(line);
+            case 'i' << 8 | 'o' -> instance(line);
+            case 'r' << 8 | 'v' -> rebase(line);
             default -> unknown(line);
         }
     }

@@ -81,15 +81,15 @@ public final class Renderer {
         int[] rgb = new int[width * height];
         int tilesX = (width + TILE - 1) / TILE, tilesY = (height + TILE - 1) / TILE, tiles = tilesX * tilesY;
         int threads = Math.max(1, Math.min(options.threads(), tiles));
-        TileQueue queue = new TileQueue(camera, width, height, samples, tilesX, tiles, rgb, cancelled, tileDone);
+        TileQueue queue = new TileQueue(data, camera, width, height, samples, tilesX, tiles, rgb, cancelled, tileDone);
         Tracer[] tracers = new Tracer[threads];
         Thread[] workers = new Thread[threads];
-        for (int w = 0; w < threads; w++) tracers[w] = new Tracer(data);
+        data.acceleration(); // built once, before the threads start
         for (int w = 1; w < threads; w++) {
-            workers[w] = new Thread(queue.job(tracers[w]), "rt-render-".concat(String.valueOf(w)));
+            workers[w] = new Thread(queue.job(tracers, w), "rt-render-".concat(String.valueOf(w)));
             workers[w].start();
         }
-        queue.job(tracers[0]).run();
+        queue.job(tracers, 0).run();
         for (Thread t : workers) {
             if (t == null) continue;
             try {
@@ -109,6 +109,7 @@ public final class Renderer {
 
     /** The tiles of one render, handed out to the threads that ask for work. */
     private static final class TileQueue {
+        final SceneData data;
         final Camera camera;
         final int width, height, samples, tilesX, tiles, stride;
         final int[] rgb;
@@ -116,8 +117,9 @@ public final class Renderer {
         final IntConsumer tileDone;
         final AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
 
-        TileQueue(Camera camera, int width, int height, int samples, int tilesX, int tiles, int[] rgb,
+        TileQueue(SceneData data, Camera camera, int width, int height, int samples, int tilesX, int tiles, int[] rgb,
                 BooleanSupplier cancelled, IntConsumer tileDone) {
+            this.data = data;
             this.camera = camera;
             this.width = width;
             this.height = height;
@@ -130,9 +132,13 @@ public final class Renderer {
             this.tileDone = tileDone;
         }
 
-        Runnable job(Tracer tracer) {
+        /**
+         * Worker w: makes its own tracer, so that its hot fields are allocated by (and lie
+         * near) the thread that writes them, not beside another thread's.
+         */
+        Runnable job(Tracer[] tracers, int w) {
             return new Runnable() {
-                @Override public void run() { work(tracer); }
+                @Override public void run() { work(tracers[w] = new Tracer(data)); }
             };
         }
 
