@@ -8,7 +8,6 @@ import org.openjdk.jmh.annotations.Fork;
 import org.openjdk.jmh.annotations.Measurement;
 import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
-import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
@@ -43,7 +42,7 @@ public class IntersectionBench {
     public void setUp() {
         g = SceneGeometry.of(SceneReader.read(
                 "vv 0 0 0 1 0 0\nss 0\nvv -1 -1 0 0 0 1\nvv 1 -1 0 0 0 1\nvv 0 1.2 0 0 0 1\nts 1 2 3\n").scene());
-        isect = new Intersector(g, null);
+        isect = new Intersector(g, TraversalBench.forcedAll(g)); // with trees, so setRay makes the slab reciprocals
         mesh = new Mesh(g.meshes[0]);
         SplittableRandom r = new SplittableRandom(1);
         for (int i = 0; i < RAYS; i++) {
@@ -98,7 +97,4 @@ public class IntersectionBench {
         for (int i = 0; i < RAYS; i++) ray(i);
     }
 
-    /** Unused parameter kept so the class shows how to add sizes; see TraversalBench for scaling. */
-    @Param({"0"})
-    public int unused;
 }

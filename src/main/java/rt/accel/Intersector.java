@@ -25,7 +25,7 @@ public final class Intersector {
     private final SceneGeometry g;
     private final Bvh top;
     private final Bvh[] meshBvh;
-    private final boolean hasTriangles;
+    private final boolean hasTriangles, hasBoxes;
     private final int[] stack = new int[4 * Bvh.MAX_DEPTH + 16];
 
     // the current ray and its precomputed forms
@@ -47,6 +47,9 @@ public final class Intersector {
         this.top = acc == null ? null : acc.top;
         this.meshBvh = acc == null ? new Bvh[g.meshes.length] : acc.meshes;
         this.hasTriangles = g.instanceCount > 0;
+        boolean boxes = top != null;
+        for (Bvh b : meshBvh) boxes |= b != null;
+        this.hasBoxes = boxes;
     }
 
     /** The BVHs to use for {@code g}: a tree for each level with at least {@link #BVH_THRESHOLD} primitives. */
@@ -74,9 +77,11 @@ public final class Intersector {
         this.dx = dx;
         this.dy = dy;
         this.dz = dz;
-        ix = 1 / dx;
-        iy = 1 / dy;
-        iz = 1 / dz;
+        if (hasBoxes) { // the slab tests' reciprocals: not needed where every level is linear
+            ix = 1 / dx;
+            iy = 1 / dy;
+            iz = 1 / dz;
+        }
         if (!hasTriangles) return;
         // watertight triangle set-up (Woop, Benthin, Wald, JCGT 2013): shear so the ray is +z
         double ax = Math.abs(dx), ay = Math.abs(dy), az = Math.abs(dz);
@@ -342,6 +347,14 @@ public final class Intersector {
         double gx = a[o] * dx + a[o + 1] * dy + a[o + 2] * dz;
         double gy = a[o + 4] * dx + a[o + 5] * dy + a[o + 6] * dz;
         double gz = a[o + 8] * dx + a[o + 9] * dy + a[o + 10] * dz;
+        // Cheap rejections before the robust roots, each far outside their rounding: the
+        // classic discriminant (f·g)² − (g·g)(f·f − 1) clearly negative (a miss; the robust
+        // test below decides every case within 1e-9 of tangent), or the origin clearly
+        // outside and moving away (both roots negative, and tMin ≥ 0).
+        double gg = gx * gx + gy * gy + gz * gz, fg = fx * gx + fy * gy + fz * gz, f2 = fx * fx + fy * fy + fz * fz;
+        double c2 = f2 - 1;
+        if (fg * fg - gg * c2 < -1e-9 * (fg * fg + gg * (f2 + 1))) return Double.POSITIVE_INFINITY;
+        if (fg > 0 && c2 > 1e-9 * f2 && tMin >= 0) return Double.POSITIVE_INFINITY;
         double len = Math.sqrt(gx * gx + gy * gy + gz * gz);
         double ux = gx / len, uy = gy / len, uz = gz / len;
         double b = fx * ux + fy * uy + fz * uz;

@@ -160,7 +160,7 @@ final class Tracer {
                     double hl = Math.sqrt(hx * hx + hy * hy + hz * hz);
                     double nh = hl == 0 ? 0 : (nx * hx + ny * hy + nz * hz) / hl;
                     if (nh > 0) {
-                        double k = intensity * Math.pow(nh, m[mo + 9]);
+                        double k = intensity * power(nh, m[mo + 9]);
                         r += ksr * k;
                         gr += ksg * k;
                         b += ksb * k;
@@ -209,6 +209,22 @@ final class Tracer {
             return isect.occluded(sx, sy, sz, qx - sx, qy - sy, qz - sz, 0, 1 - 1e-9);
         }
         return isect.occluded(sx, sy, sz, lx, ly, lz, 0, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * x^p, by repeated squaring for the whole exponents 1–128 of the format (a tenth of
+     * Math.pow's cost, within a few ulps of it), by Math.pow for any other.
+     */
+    static double power(double x, double p) {
+        int n = (int) p;
+        if (n != p || n < 1 || n > 128) return Math.pow(x, p);
+        double r = 1, b = x;
+        while (true) {
+            if ((n & 1) != 0) r *= b;
+            n >>= 1;
+            if (n == 0) return r;
+            b *= b;
+        }
     }
 
     private static double clamp(double c) {
