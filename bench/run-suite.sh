@@ -5,7 +5,7 @@
 #   bench/run-suite.sh suite      only the scene table (also: povray, scaling, xmx; --runs N)
 set -e
 cd "$(dirname "$0")/.."
-mvn -q -B package -DskipTests
+mvn -q -B clean package -DskipTests  # clean: a -Pbench build leaves benchmark classes in target/classes
 if [ $# -gt 0 ]; then exec python3 bench/suite.py "$@"; fi
 date -u; uname -srm; nproc; java -version 2>&1 | head -1
 python3 bench/suite.py suite
