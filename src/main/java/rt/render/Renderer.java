@@ -25,6 +25,7 @@ public final class Renderer {
      */
     public static final long MAX_MIRROR_DEPTH = 64;
     static final int TILE = 32;
+    static final int LATTICE = 16;
 
     private final SceneData data;
     private final RenderOptions options;
@@ -107,7 +108,13 @@ public final class Renderer {
         return new Image(width, height, rgb);
     }
 
-    /** The tiles of one render, handed out to the threads that ask for work. */
+    /**
+     * The tiles of one render, handed out to the threads that ask for work. The first
+     * thread first renders the lattice of every 16th pixel in x and y (1/256 of the image),
+     * which the tiles then skip: the JIT compiles the hot loops after a few thousand rays,
+     * from the branch profile seen so far, and a profile from all over the image has no
+     * branch it never saw taken (each one a deoptimisation and recompilation later).
+     */
     private static final class TileQueue {
         final SceneData data;
         final Camera camera;
@@ -138,17 +145,26 @@ public final class Renderer {
          */
         Runnable job(Tracer[] tracers, int w) {
             return new Runnable() {
-                @Override public void run() { work(tracers[w] = new Tracer(data)); }
+                @Override public void run() { work(tracers[w] = new Tracer(data), w == 0); }
             };
         }
 
-        void work(Tracer tracer) {
+        void work(Tracer tracer, boolean first) {
             PixelSampler sampler = new PixelSampler(camera, width, height, samples, tracer);
+            if (first) { // the lattice pixels, spread over the whole image, before any tile
+                for (int y = 0; y < height && !cancelled.getAsBoolean(); y += LATTICE) {
+                    for (int x = 0; x < width; x += LATTICE) rgb[y * width + x] = sampler.pixel(x, y);
+                }
+            }
             for (int k; (k = next.getAndIncrement()) < tiles && !cancelled.getAsBoolean(); ) {
                 int tile = (int) ((long) k * stride % tiles);
                 int x0 = (tile % tilesX) * TILE, y0 = (tile / tilesX) * TILE;
                 for (int y = y0; y < Math.min(y0 + TILE, height); y++) {
-                    for (int x = x0; x < Math.min(x0 + TILE, width); x++) rgb[y * width + x] = sampler.pixel(x, y);
+                    boolean latticeRow = y % LATTICE == 0;
+                    for (int x = x0; x < Math.min(x0 + TILE, width); x++) {
+                        if (latticeRow && x % LATTICE == 0) continue; // rendered first, by the first thread
+                        rgb[y * width + x] = sampler.pixel(x, y);
+                    }
                 }
                 tileDone.accept(done.incrementAndGet());
             }
