@@ -37,6 +37,8 @@ public final class Intersector {
     private int skx, sky, skz;
     // barycentrics of the last triangle hit by triangle()
     private double ua, ub, uc;
+    /** A sphere the queries skip (−1: none); see {@link #ignoreSphere}. */
+    private int ignoredSphere = -1;
     // the nearest search in progress
     private double best;
     private boolean found;
@@ -125,6 +127,13 @@ public final class Intersector {
         kx = skx; ky = sky; kz = skz; okx = sokx; oky = soky; okz = sokz; shx = sshx; shy = sshy; shz = sshz;
     }
 
+    /**
+     * From now on, queries skip sphere {@code i} (−1: none). For rays that leave the outside
+     * of sphere i, which cannot meet it again at t > 0 (a convex surface), so testing it is
+     * wasted work.
+     */
+    public void ignoreSphere(int i) { ignoredSphere = i; }
+
     /** Finds the nearest hit in (tMin, tMax); fills {@code hit} and returns true if there is one. */
     public boolean nearest(double ox, double oy, double oz, double dx, double dy, double dz,
             double tMin, double tMax, Hit hit) {
@@ -175,6 +184,7 @@ public final class Intersector {
 
     private void nearestPrimitive(int p, double tMin, int sp) {
         if (p < g.sphereCount) {
+            if (p == ignoredSphere) return;
             double t = sphere(p, tMin, best);
             if (t < best) {
                 best = t;
@@ -272,7 +282,7 @@ public final class Intersector {
     }
 
     private boolean occludedBy(int p, double tMin, double tMax, int sp) {
-        if (p < g.sphereCount) return sphere(p, tMin, tMax) < tMax;
+        if (p < g.sphereCount) return p != ignoredSphere && sphere(p, tMin, tMax) < tMax;
         int inst = p - g.sphereCount;
         boolean moved = !g.instanceIdentity[inst];
         if (moved) enterInstance(inst);

@@ -35,11 +35,13 @@ final class Tracer {
     /** Colour of the ray o + t·d (t > 0) at recursion depth 0 into out[0..2]. */
     void tracePrimary(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
         primaryRays++;
-        trace(ox, oy, oz, dx, dy, dz, 0, 1, out);
+        trace(ox, oy, oz, dx, dy, dz, 0, 1, -1, out);
     }
 
+    /** {@code fromSphere}: the sphere whose outside the ray leaves (it cannot meet it again), or −1. */
     private void trace(double ox, double oy, double oz, double dx, double dy, double dz,
-            long depth, double weight, double[] out) {
+            long depth, double weight, int fromSphere, double[] out) {
+        isect.ignoreSphere(fromSphere);
         if (!isect.nearest(ox, oy, oz, dx, dy, dz, 0, Double.POSITIVE_INFINITY, hit)) {
             out[0] = out[1] = out[2] = 0;
             return;
@@ -103,7 +105,9 @@ final class Tracer {
             }
         }
         // two-sided surfaces: both normals face the incoming ray
+        boolean outside = true;
         if (gx * dx + gy * dy + gz * dz > 0) {
+            outside = false;
             gx = -gx;
             gy = -gy;
             gz = -gz;
@@ -111,6 +115,11 @@ final class Tracer {
             ny = -ny;
             nz = -nz;
         }
+
+        // Rays leaving a sphere's outside (shadow rays towards lights it faces, the mirror
+        // ray) cannot meet that sphere again, it being convex: skip testing it.
+        final int convexFrom = outside && hit.kind == Hit.SPHERE ? hit.index : -1;
+        isect.ignoreSphere(convexFrom);
 
         final double[] m = g.materials;
         final int mo = material * 10;
@@ -182,7 +191,7 @@ final class Tracer {
             // leave on the side the reflected ray goes to
             double side = rx * gx + ry * gy + rz * gz >= 0 ? offset : -offset;
             reflectionRays++;
-            trace(x + side * gx, y + side * gy, z + side * gz, rx, ry, rz, depth + 1, weight * ks, out);
+            trace(x + side * gx, y + side * gy, z + side * gz, rx, ry, rz, depth + 1, weight * ks, convexFrom, out);
             r += ksr * out[0];
             gr += ksg * out[1];
             b += ksb * out[2];
