@@ -145,10 +145,14 @@ def scaling(args):
     renders = {1: [], 2: []}
     for _ in range(args.runs):
         for t in (1, 2):
-            renders[t].append(stats(path, ["--threads", str(t), "--size", "1024x1024"])["render"])
+            renders[t].append(stats(path, ["--threads", str(t), "--size", "2048x2048"])["render"])
     r1, r2 = statistics.median(renders[1]), statistics.median(renders[2])
-    print(f"10^5-triangle sphere, 1024², render time median of {args.runs}: 1 thread {r1:.0f} ms, 2 threads {r2:.0f} ms,"
+    print(f"10^5-triangle sphere, 2048², render time median of {args.runs}: 1 thread {r1:.0f} ms, 2 threads {r2:.0f} ms,"
           f" speed-up {r1 / r2:.2f}x")
+    subprocess.run(["javac", "-cp", JAR, "-d", OUT, os.path.join(ROOT, "bench", "ThreadScaling.java")], check=True)
+    r = subprocess.run(["java", "-cp", JAR + os.pathsep + OUT, "ThreadScaling", path, "1024", str(max(5, args.runs))],
+                       stdout=subprocess.PIPE, check=True)
+    print("10^5-triangle sphere, 1024², " + r.stdout.decode().strip())
 
 
 if __name__ == "__main__":
