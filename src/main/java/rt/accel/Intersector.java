@@ -29,11 +29,11 @@ public final class Intersector {
     private final int[] stack = new int[4 * Bvh.MAX_DEPTH + 16];
 
     // the current ray and its precomputed forms
-    private double ox, oy, oz, dx, dy, dz, ix, iy, iz;
+    private double ox, oy, oz, dx, dy, dz, dd, ix, iy, iz;
     private int kx, ky, kz;
     private double okx, oky, okz, shx, shy, shz;
     // the world ray's, kept while the current ray is in an instance's space
-    private double sox, soy, soz, sdx, sdy, sdz, six, siy, siz, sokx, soky, sokz, sshx, sshy, sshz;
+    private double sox, soy, soz, sdx, sdy, sdz, sdd, six, siy, siz, sokx, soky, sokz, sshx, sshy, sshz;
     private int skx, sky, skz;
     // barycentrics of the last triangle hit by triangle()
     private double ua, ub, uc;
@@ -79,6 +79,7 @@ public final class Intersector {
         this.dx = dx;
         this.dy = dy;
         this.dz = dz;
+        dd = dx * dx + dy * dy + dz * dz;
         if (hasBoxes) { // the slab tests' reciprocals: not needed where every level is linear
             ix = 1 / dx;
             iy = 1 / dy;
@@ -110,7 +111,7 @@ public final class Intersector {
 
     /** Takes the ray into instance {@code inst}'s space, keeping the world ray for {@link #leaveInstance()}. */
     private void enterInstance(int inst) {
-        sox = ox; soy = oy; soz = oz; sdx = dx; sdy = dy; sdz = dz; six = ix; siy = iy; siz = iz;
+        sox = ox; soy = oy; soz = oz; sdx = dx; sdy = dy; sdz = dz; sdd = dd; six = ix; siy = iy; siz = iz;
         skx = kx; sky = ky; skz = kz; sokx = okx; soky = oky; sokz = okz; sshx = shx; sshy = shy; sshz = shz;
         final double[] w = g.worldToInstance;
         int o = 12 * inst;
@@ -123,7 +124,7 @@ public final class Intersector {
     }
 
     private void leaveInstance() {
-        ox = sox; oy = soy; oz = soz; dx = sdx; dy = sdy; dz = sdz; ix = six; iy = siy; iz = siz;
+        ox = sox; oy = soy; oz = soz; dx = sdx; dy = sdy; dz = sdz; dd = sdd; ix = six; iy = siy; iz = siz;
         kx = skx; ky = sky; kz = skz; okx = sokx; oky = soky; okz = sokz; shx = sshx; shy = sshy; shz = sshz;
     }
 
@@ -349,6 +350,16 @@ public final class Intersector {
      * as c/q, and a discriminant within rounding of 0 taken as a tangent hit. Returns t, or +∞ if no root lies in (tMin, tMax).
      */
     double sphere(int i, double tMin, double tMax) {
+        final double[] w = g.sphereBall;
+        final double r2 = w[4 * i + 3];
+        if (r2 > 0) {
+            // a round sphere: the cheap rejections below in world space (the same tests
+            // scaled by r⁴), without taking the ray into the sphere's space first
+            double cx = ox - w[4 * i], cy = oy - w[4 * i + 1], cz = oz - w[4 * i + 2];
+            double b = cx * dx + cy * dy + cz * dz, oc2 = cx * cx + cy * cy + cz * cz, cc = oc2 - r2;
+            if (b * b - dd * cc < -1e-9 * (b * b + dd * (oc2 + r2))) return Double.POSITIVE_INFINITY;
+            if (b > 0 && cc > 1e-9 * oc2 && tMin >= 0) return Double.POSITIVE_INFINITY;
+        }
         final double[] a = g.sphereToUnit;
         int o = 12 * i;
         double fx = a[o] * ox + a[o + 1] * oy + a[o + 2] * oz + a[o + 3];
@@ -363,8 +374,10 @@ public final class Intersector {
         // outside and moving away (both roots negative, and tMin ≥ 0).
         double gg = gx * gx + gy * gy + gz * gz, fg = fx * gx + fy * gy + fz * gz, f2 = fx * fx + fy * fy + fz * fz;
         double c2 = f2 - 1;
-        if (fg * fg - gg * c2 < -1e-9 * (fg * fg + gg * (f2 + 1))) return Double.POSITIVE_INFINITY;
-        if (fg > 0 && c2 > 1e-9 * f2 && tMin >= 0) return Double.POSITIVE_INFINITY;
+        if (!(r2 > 0)) {
+            if (fg * fg - gg * c2 < -1e-9 * (fg * fg + gg * (f2 + 1))) return Double.POSITIVE_INFINITY;
+            if (fg > 0 && c2 > 1e-9 * f2 && tMin >= 0) return Double.POSITIVE_INFINITY;
+        }
         double len = Math.sqrt(gx * gx + gy * gy + gz * gz);
         double ux = gx / len, uy = gy / len, uz = gz / len;
         double b = fx * ux + fy * uy + fz * uz;

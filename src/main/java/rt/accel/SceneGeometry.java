@@ -42,6 +42,11 @@ public final class SceneGeometry {
     public static final int MATERIAL_STRIDE = 10;
 
     public final double[] sphereToUnit;
+    /**
+     * Per sphere: world centre and r² when the sphere is round in world space (its CMT a
+     * similarity), else r² = 0; lets the intersector reject misses without a transform.
+     */
+    final double[] sphereBall;
     public final int[] sphereMaterial;
     final int sphereCount;
 
@@ -61,6 +66,8 @@ public final class SceneGeometry {
 
     private SceneGeometry(Builder b) {
         sphereToUnit = Arrays.copyOf(b.sph, b.nSph * 12);
+        sphereBall = new double[4 * b.nSph];
+        for (int i = 0; i < b.nSph; i++) ball(i);
         sphereMaterial = Arrays.copyOf(b.sphMat, b.nSph);
         sphereCount = b.nSph;
         planes = Arrays.copyOf(b.pln, b.nPln * 6);
@@ -82,6 +89,25 @@ public final class SceneGeometry {
         Builder b = new Builder(scene.vertices());
         b.add(scene.root(), Affine.IDENTITY);
         return new SceneGeometry(b);
+    }
+
+    /** Fills sphereBall for sphere i: round when the world→unit linear part L has L·Lᵀ = s²·I (to 1e-12). */
+    private void ball(int i) {
+        double[] a = sphereToUnit;
+        int o = 12 * i;
+        double s2 = (sq(a[o]) + sq(a[o + 1]) + sq(a[o + 2]) + sq(a[o + 4]) + sq(a[o + 5]) + sq(a[o + 6])
+                + sq(a[o + 8]) + sq(a[o + 9]) + sq(a[o + 10])) / 3;
+        for (int r = 0; r < 3; r++) {
+            for (int c = 0; c < 3; c++) {
+                double dot = a[o + 4 * r] * a[o + 4 * c] + a[o + 4 * r + 1] * a[o + 4 * c + 1] + a[o + 4 * r + 2] * a[o + 4 * c + 2];
+                if (!(Math.abs(dot - (r == c ? s2 : 0)) <= 1e-12 * s2)) return; // not round: r² stays 0
+            }
+        }
+        Affine u = Affine.of(Arrays.copyOfRange(a, o, o + 12)).inverse();
+        sphereBall[4 * i] = u.get(0, 3);
+        sphereBall[4 * i + 1] = u.get(1, 3);
+        sphereBall[4 * i + 2] = u.get(2, 3);
+        sphereBall[4 * i + 3] = 1 / s2;
     }
 
     public int sphereCount() { return sphereCount; }
