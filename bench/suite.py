@@ -150,7 +150,7 @@ def scaling(args):
     print(f"10^5-triangle sphere, 2048², render time median of {args.runs}: 1 thread {r1:.0f} ms, 2 threads {r2:.0f} ms,"
           f" speed-up {r1 / r2:.2f}x")
     subprocess.run(["javac", "-cp", JAR, "-d", OUT, os.path.join(ROOT, "bench", "ThreadScaling.java")], check=True)
-    r = subprocess.run(["java", "-cp", JAR + os.pathsep + OUT, "ThreadScaling", path, "1024", str(max(5, args.runs))],
+    r = subprocess.run(["java", "-cp", JAR + os.pathsep + OUT, "ThreadScaling", path, "1024", str(max(9, args.runs))],
                        stdout=subprocess.PIPE, check=True)
     print("10^5-triangle sphere, 1024², " + r.stdout.decode().strip())
 
