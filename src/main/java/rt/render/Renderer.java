@@ -101,7 +101,7 @@ public final class Renderer {
             }
         }
         AtomicInteger done = queue.done;
-        if (cancelled.getAsBoolean() && done.get() < tiles) return null;
+        if (cancelled.getAsBoolean() && (done.get() < tiles || !queue.latticeDone)) return null;
         RayStats stats = new RayStats(0, 0, 0);
         for (Tracer t : tracers) stats = stats.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
         lastStats = stats;
@@ -123,6 +123,8 @@ public final class Renderer {
         final BooleanSupplier cancelled;
         final IntConsumer tileDone;
         final AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
+        /** Whether the first thread rendered the whole lattice (a cancel can stop it part way). */
+        volatile boolean latticeDone;
 
         TileQueue(SceneData data, Camera camera, int width, int height, int samples, int tilesX, int tiles, int[] rgb,
                 BooleanSupplier cancelled, IntConsumer tileDone) {
@@ -152,9 +154,11 @@ public final class Renderer {
         void work(Tracer tracer, boolean first) {
             PixelSampler sampler = new PixelSampler(camera, width, height, samples, tracer);
             if (first) { // the lattice pixels, spread over the whole image, before any tile
-                for (int y = 0; y < height && !cancelled.getAsBoolean(); y += LATTICE) {
+                int y = 0;
+                for (; y < height && !cancelled.getAsBoolean(); y += LATTICE) {
                     for (int x = 0; x < width; x += LATTICE) rgb[y * width + x] = sampler.pixel(x, y);
                 }
+                latticeDone = y >= height;
             }
             for (int k; (k = next.getAndIncrement()) < tiles && !cancelled.getAsBoolean(); ) {
                 int tile = (int) ((long) k * stride % tiles);

@@ -22,4 +22,19 @@ class RendererThreadsTest {
             }
         }
     }
+
+    @Test
+    void aCancelledRenderIsNullOrComplete() {
+        Scene s = WorkSkippingTest.scene("se d s a 2 0.4", "0.3 0.3 0.3", "");
+        RenderOptions o = RenderOptions.defaults().withSize(200, 150).withThreads(2);
+        int[] full = new Renderer(s, o).render(s.camera()).rgb();
+        int tiles = Renderer.tileCount(200, 150);
+        for (int stopAt = 0; stopAt <= tiles; stopAt += 7) {
+            java.util.concurrent.atomic.AtomicInteger seen = new java.util.concurrent.atomic.AtomicInteger();
+            int at = stopAt;
+            Image image = new Renderer(s, o).render(s.camera(), 200, 150, 1, () -> seen.get() >= at, seen::set);
+            if (image != null) assertThat(image.rgb()).as("stopped at %d tiles", at).isEqualTo(full);
+        }
+        assertThat(new Renderer(s, o).render(s.camera(), 200, 150, 1, () -> true, t -> {})).isNull();
+    }
 }
