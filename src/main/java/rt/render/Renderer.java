@@ -25,7 +25,6 @@ public final class Renderer {
      */
     public static final long MAX_MIRROR_DEPTH = 64;
     static final int TILE = 32;
-    static final int LATTICE = 16;
 
     private final SceneData data;
     private final RenderOptions options;
@@ -101,20 +100,14 @@ public final class Renderer {
             }
         }
         AtomicInteger done = queue.done;
-        if (cancelled.getAsBoolean() && (done.get() < tiles || !queue.latticeDone)) return null;
+        if (cancelled.getAsBoolean() && done.get() < tiles) return null;
         RayStats stats = new RayStats(0, 0, 0);
         for (Tracer t : tracers) stats = stats.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
         lastStats = stats;
         return new Image(width, height, rgb);
     }
 
-    /**
-     * The tiles of one render, handed out to the threads that ask for work. The first
-     * thread first renders the lattice of every 16th pixel in x and y (1/256 of the image),
-     * which the tiles then skip: the JIT compiles the hot loops after a few thousand rays,
-     * from the branch profile seen so far, and a profile from all over the image has no
-     * branch it never saw taken (each one a deoptimisation and recompilation later).
-     */
+    /** The tiles of one render, handed out to the threads that ask for work. */
     private static final class TileQueue {
         final SceneData data;
         final Camera camera;
@@ -123,8 +116,6 @@ public final class Renderer {
         final BooleanSupplier cancelled;
         final IntConsumer tileDone;
         final AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
-        /** Whether the first thread rendered the whole lattice (a cancel can stop it part way). */
-        volatile boolean latticeDone;
 
         TileQueue(SceneData data, Camera camera, int width, int height, int samples, int tilesX, int tiles, int[] rgb,
                 BooleanSupplier cancelled, IntConsumer tileDone) {
@@ -147,28 +138,17 @@ public final class Renderer {
          */
         Runnable job(Tracer[] tracers, int w) {
             return new Runnable() {
-                @Override public void run() { work(tracers[w] = new Tracer(data), w == 0); }
+                @Override public void run() { work(tracers[w] = new Tracer(data)); }
             };
         }
 
-        void work(Tracer tracer, boolean first) {
+        void work(Tracer tracer) {
             PixelSampler sampler = new PixelSampler(camera, width, height, samples, tracer);
-            if (first) { // the lattice pixels, spread over the whole image, before any tile
-                int y = 0;
-                for (; y < height && !cancelled.getAsBoolean(); y += LATTICE) {
-                    for (int x = 0; x < width; x += LATTICE) rgb[y * width + x] = sampler.pixel(x, y);
-                }
-                latticeDone = y >= height;
-            }
             for (int k; (k = next.getAndIncrement()) < tiles && !cancelled.getAsBoolean(); ) {
                 int tile = (int) ((long) k * stride % tiles);
                 int x0 = (tile % tilesX) * TILE, y0 = (tile / tilesX) * TILE;
                 for (int y = y0; y < Math.min(y0 + TILE, height); y++) {
-                    boolean latticeRow = y % LATTICE == 0;
-                    for (int x = x0; x < Math.min(x0 + TILE, width); x++) {
-                        if (latticeRow && x % LATTICE == 0) continue; // rendered first, by the first thread
-                        rgb[y * width + x] = sampler.pixel(x, y);
-                    }
+                    for (int x = x0; x < Math.min(x0 + TILE, width); x++) rgb[y * width + x] = sampler.pixel(x, y);
                 }
                 tileDone.accept(done.incrementAndGet());
             }

@@ -5,7 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import org.junit.jupiter.api.Test;
 import rt.scene.Scene;
 
-/** The lattice-first, scattered-tile order renders every pixel once, the same for any thread count. */
+/** The scattered tile order renders every pixel once, the same for any thread count. */
 class RendererThreadsTest {
     @Test
     void anyThreadCountGivesTheSameBytesAndOneRayPerPixel() {
