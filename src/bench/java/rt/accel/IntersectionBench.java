@@ -42,7 +42,7 @@ public class IntersectionBench {
     public void setUp() {
         g = SceneGeometry.of(SceneReader.read(
                 "vv 0 0 0 1 0 0\nss 0\nvv -1 -1 0 0 0 1\nvv 1 -1 0 0 0 1\nvv 0 1.2 0 0 0 1\nts 1 2 3\n").scene());
-        isect = new Intersector(g, TraversalBench.forcedAll(g)); // with trees, so setRay makes the slab reciprocals
+        isect = new Intersector(g, Bvh.build(g)); // with trees, so setRay makes the slab reciprocals
         mesh = new Mesh(g.meshes[0]);
         SplittableRandom r = new SplittableRandom(1);
         for (int i = 0; i < RAYS; i++) {

@@ -51,7 +51,7 @@ public class TraversalBench {
         if (!kind.equals("spheres") && !kind.equals("mesh")) throw new IllegalArgumentException("kind: spheres or mesh");
         rt.tools.GenerateAccess.run(args, new PrintStream(text));
         SceneGeometry g = SceneGeometry.of(SceneReader.read(text.toString()).scene());
-        isect = new Intersector(g, search.equals("bvh") ? forcedAll(g) : null);
+        isect = new Intersector(g, search.equals("bvh") ? Bvh.build(g) : null); // a tree at every level, whatever the threshold
         // rays from the camera's side through the scene's bounding cube
         double[] b = new double[] {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE, -Double.MAX_VALUE};
         float[] f = new float[6];
@@ -75,20 +75,6 @@ public class TraversalBench {
                 rays[6 * i + 3 + k] = t[k] - o[k];
             }
         }
-    }
-
-    /** A BVH at every level, whatever the threshold says: what the crossover is measured against. */
-    static Acceleration forcedAll(SceneGeometry g) {
-        Bvh[] meshes = new Bvh[g.meshes.length];
-        for (int i = 0; i < meshes.length; i++) meshes[i] = Bvh.build(g.meshes[i].triangleBounds(), g.meshes[i].count);
-        return new Acceleration(forced(g).top, meshes);
-    }
-
-    static Acceleration forced(SceneGeometry g) {
-        int n = g.boundedCount();
-        float[] bounds = new float[6 * n];
-        for (int i = 0; i < n; i++) g.bounds(i, bounds, 6 * i);
-        return new Acceleration(Bvh.build(bounds, n), new Bvh[g.meshes.length]);
     }
 
     @Benchmark

@@ -5,7 +5,7 @@ import rt.accel.SceneGeometry.Mesh;
 /**
  * Finds where rays meet a {@link SceneGeometry}: the nearest hit, or whether anything at all
  * lies on a segment (shadow rays, which stop at the first). Not thread-safe: each rendering
- * thread has its own, sharing the immutable geometry and its {@link Acceleration}.
+ * thread has its own, sharing the immutable geometry and its {@link Bvh}.
  *
  * <p>Rays are o + t·d with any non-zero d (not necessarily unit); hits count for t strictly
  * inside (tMin, tMax). Planes are unbounded and are tested outside the BVHs. The top level
@@ -23,10 +23,10 @@ public final class Intersector {
     private static final double BOX_ROBUST = 1 + 2 * (3 * 0x1p-53) / (1 - 3 * 0x1p-53);
 
     private final SceneGeometry g;
-    private final Bvh top;
-    private final Bvh[] meshBvh;
+    private final BvhTree top;
+    private final BvhTree[] meshBvh;
     private final boolean hasTriangles, hasBoxes;
-    private final int[] stack = new int[4 * Bvh.MAX_DEPTH + 16];
+    private final int[] stack = new int[4 * BvhTree.MAX_DEPTH + 16];
 
     // the current ray and its precomputed forms
     private double ox, oy, oz, dx, dy, dz, dd, ix, iy, iz;
@@ -44,31 +44,34 @@ public final class Intersector {
     private boolean found;
     private Hit out;
 
-    public Intersector(SceneGeometry g, Acceleration acc) {
+    public Intersector(SceneGeometry g, Bvh acc) {
         this.g = g;
         this.top = acc == null ? null : acc.top;
-        this.meshBvh = acc == null ? new Bvh[g.meshes.length] : acc.meshes;
+        this.meshBvh = acc == null ? new BvhTree[g.meshes.length] : acc.meshes;
         this.hasTriangles = g.instanceCount > 0;
         boolean boxes = top != null;
-        for (Bvh b : meshBvh) boxes |= b != null;
+        for (BvhTree b : meshBvh) boxes |= b != null;
         this.hasBoxes = boxes;
     }
 
     /** The BVHs to use for {@code g}: a tree for each level with at least {@link #BVH_THRESHOLD} primitives. */
-    public static Acceleration accelerate(SceneGeometry g) {
-        Bvh[] meshes = new Bvh[g.meshes.length];
+    public static Bvh accelerate(SceneGeometry g) { return accelerate(g, BVH_THRESHOLD); }
+
+    /** Trees for the levels with at least {@code threshold} primitives. */
+    static Bvh accelerate(SceneGeometry g, int threshold) {
+        BvhTree[] meshes = new BvhTree[g.meshes.length];
         for (int i = 0; i < meshes.length; i++) {
             Mesh m = g.meshes[i];
-            if (m.count >= BVH_THRESHOLD) meshes[i] = Bvh.build(m.triangleBounds(), m.count);
+            if (m.count >= threshold) meshes[i] = BvhTree.build(m.triangleBounds(), m.count);
         }
-        Bvh top = null;
+        BvhTree top = null;
         int n = g.boundedCount();
-        if (n >= BVH_THRESHOLD) {
+        if (n >= threshold) {
             float[] bounds = new float[6 * n];
             for (int i = 0; i < n; i++) g.bounds(i, bounds, 6 * i);
-            top = Bvh.build(bounds, n);
+            top = BvhTree.build(bounds, n);
         }
-        return new Acceleration(top, meshes);
+        return new Bvh(top, meshes);
     }
 
     /** Makes (o, d) the current ray; package-private for the micro-benchmarks of the single tests. */
@@ -205,7 +208,7 @@ public final class Intersector {
         if (moved) enterInstance(inst);
         int meshIndex = g.instanceMesh[inst];
         Mesh mesh = g.meshes[meshIndex];
-        Bvh b = meshBvh[meshIndex];
+        BvhTree b = meshBvh[meshIndex];
         if (b == null) {
             for (int i = 0; i < mesh.count; i++) nearestTriangle(mesh, inst, i, tMin);
         } else {
@@ -294,7 +297,7 @@ public final class Intersector {
 
     private boolean occludedInMesh(int meshIndex, double tMin, double tMax, int base) {
         Mesh mesh = g.meshes[meshIndex];
-        Bvh b = meshBvh[meshIndex];
+        BvhTree b = meshBvh[meshIndex];
         if (b == null) {
             for (int i = 0; i < mesh.count; i++) if (triangle(mesh, i, tMin, tMax) < tMax) return true;
             return false;

@@ -138,7 +138,7 @@ public final class SceneGeometry {
             for (int i = 0; i < 3; i++) {
                 double e = Math.sqrt(sq(u.get(i, 0)) + sq(u.get(i, 1)) + sq(u.get(i, 2)));
                 e *= 1 + 1e-12; // cover rounding in the inverse
-                Bvh.putBounds(out, at + i, u.get(i, 3) - e, u.get(i, 3) + e);
+                BvhTree.putBounds(out, at + i, u.get(i, 3) - e, u.get(i, 3) + e);
             }
             return;
         }
@@ -155,7 +155,7 @@ public final class SceneGeometry {
                 e += Math.abs(mij) * 0.5 * (mb[3 + j] - mb[j]);
             }
             double pad = 1e-9 * (Math.abs(c) + e); // rounding of the transform
-            Bvh.putBounds(out, at + i, c - e - pad, c + e + pad);
+            BvhTree.putBounds(out, at + i, c - e - pad, c + e + pad);
         }
     }
 
@@ -292,7 +292,7 @@ public final class SceneGeometry {
                 int a = 6 * corners[3 * t], b = 6 * corners[3 * t + 1], c = 6 * corners[3 * t + 2];
                 for (int k = 0; k < 3; k++) {
                     double x = v[a + k], y = v[b + k], z = v[c + k];
-                    Bvh.putBounds(out, 6 * t + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
+                    BvhTree.putBounds(out, 6 * t + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
                 }
             }
             return out;

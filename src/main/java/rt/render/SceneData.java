@@ -2,7 +2,7 @@ package rt.render;
 
 import java.util.ArrayList;
 import java.util.List;
-import rt.accel.Acceleration;
+import rt.accel.Bvh;
 import rt.accel.Intersector;
 import rt.accel.SceneGeometry;
 import rt.scene.Light;
@@ -17,7 +17,7 @@ import rt.scene.Settings;
  */
 final class SceneData {
     final SceneGeometry geometry;
-    private volatile Acceleration bvh;
+    private volatile Bvh bvh;
     final boolean precise, diffuse, specular, shadows;
     final double ambient;
     final long maxDepth;
@@ -73,8 +73,8 @@ final class SceneData {
      * let go of the {@link Scene} (whose surface records a big mesh no longer needs), so
      * the build's scratch memory does not add to theirs.
      */
-    Acceleration acceleration() {
-        Acceleration a = bvh;
+    Bvh acceleration() {
+        Bvh a = bvh;
         if (a != null) return a;
         synchronized (this) {
             if (bvh == null) {

@@ -6,28 +6,28 @@ import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import rt.parse.SceneReader;
 
-class BvhTest {
+class BvhTreeTest {
     static float[] randomBoxes(int n, long seed, boolean sameCentre) {
         SplittableRandom r = new SplittableRandom(seed);
         float[] b = new float[6 * n];
         for (int i = 0; i < n; i++) {
             for (int k = 0; k < 3; k++) {
                 double c = sameCentre ? 1 : r.nextDouble(-100, 100), h = r.nextDouble(0, 2);
-                Bvh.putBounds(b, 6 * i + k, c - h, c + h);
+                BvhTree.putBounds(b, 6 * i + k, c - h, c + h);
             }
         }
         return b;
     }
 
     /** Every box in exactly one leaf, every node's box containing what is below it. */
-    static void checkTree(float[] original, int n, Bvh t) {
+    static void checkTree(float[] original, int n, BvhTree t) {
         int[] seen = new int[n];
         check(t, 0, original, seen, 0);
         for (int i = 0; i < n; i++) assertThat(seen[i]).as("box %d", i).isEqualTo(1);
     }
 
-    static void check(Bvh t, int node, float[] boxes, int[] seen, int depth) {
-        assertThat(depth).isLessThanOrEqualTo(Bvh.MAX_DEPTH);
+    static void check(BvhTree t, int node, float[] boxes, int[] seen, int depth) {
+        assertThat(depth).isLessThanOrEqualTo(BvhTree.MAX_DEPTH);
         int count = t.info[node] >>> 2;
         if (count > 0) {
             for (int k = t.link[node]; k < t.link[node] + count; k++) {
@@ -50,9 +50,9 @@ class BvhTest {
 
     @Test
     void smallAndLargeTreesHoldEveryBoxOnce() {
-        for (int n : new int[] {1, 2, 5, 100, 3000, Bvh.PARALLEL_BUILD + 1234}) {
+        for (int n : new int[] {1, 2, 5, 100, 3000, BvhTree.PARALLEL_BUILD + 1234}) {
             float[] boxes = randomBoxes(n, n, false);
-            checkTree(boxes, n, Bvh.build(boxes.clone(), n)); // the build reorders its copy
+            checkTree(boxes, n, BvhTree.build(boxes.clone(), n)); // the build reorders its copy
         }
     }
 
@@ -60,7 +60,7 @@ class BvhTest {
     void coincidentCentresStillMakeSmallLeaves() {
         int n = 1000;
         float[] boxes = randomBoxes(n, 5, true);
-        Bvh t = Bvh.build(boxes.clone(), n);
+        BvhTree t = BvhTree.build(boxes.clone(), n);
         checkTree(boxes, n, t);
         for (int i = 0; i < t.nodeCount; i++) assertThat(t.info[i] >>> 2).isLessThanOrEqualTo(4);
     }
@@ -70,7 +70,7 @@ class BvhTest {
         // a mesh big enough for the two-thread build and the sampled splits
         StringBuilder b = new StringBuilder();
         SplittableRandom r = new SplittableRandom(3);
-        int n = Bvh.PARALLEL_BUILD + 5000;
+        int n = BvhTree.PARALLEL_BUILD + 5000;
         for (int i = 0; i < n; i++) {
             double x = r.nextDouble(-50, 50), y = r.nextDouble(-50, 50), z = r.nextDouble(-50, 50);
             b.append("vv ").append(x).append(' ').append(y).append(' ').append(z).append(" 0 0 0\n");
