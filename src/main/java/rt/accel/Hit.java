@@ -8,13 +8,15 @@ public final class Hit {
     public double t;
     /** {@link #SPHERE}, {@link #TRIANGLE} or {@link #PLANE}. */
     public int kind;
-    /** Index of the primitive within its kind. */
+    /** Index of the primitive within its kind; for a triangle, within its instance's mesh. */
     public int index;
     /**
      * For a sphere: whether the ray met it at the far root, leaving it — so it sees the inside.
      * Exact where the sign of n·d is not: a ray tangent to the sphere meets the near root.
      */
     public boolean inside;
+    /** For a triangle: the mesh instance it was hit in (see {@link SceneGeometry#triangleNormals}). */
+    public int instance;
     /** Barycentric weights of a triangle's corners a, b, c. */
     public double wa, wb, wc;
 }

@@ -1,52 +1,95 @@
 package rt.accel;
 
+import rt.accel.SceneGeometry.Mesh;
+
 /**
  * Finds where rays meet a {@link SceneGeometry}: the nearest hit, or whether anything at all
  * lies on a segment (shadow rays, which stop at the first). Not thread-safe: each rendering
- * thread has its own, sharing the immutable geometry and BVH.
+ * thread has its own, sharing the immutable geometry and its {@link Bvh}.
  *
  * <p>Rays are o + t·d with any non-zero d (not necessarily unit); hits count for t strictly
- * inside (tMin, tMax). Planes are unbounded and are tested outside the BVH; a scene with few
- * bounded primitives is searched without one.
+ * inside (tMin, tMax). Planes are unbounded and are tested outside the BVHs. The top level
+ * (spheres and mesh instances) and each mesh are searched through their BVH, or linearly
+ * when small. A ray enters a transformed instance as M⁻¹o + t·M⁻¹d, so t means the same
+ * in every space.
  */
 public final class Intersector {
-    /** Below this many spheres and triangles a linear search beats the BVH. */
+    /**
+     * Below this many primitives a linear search beats a BVH (measured with the JMH
+     * benchmark in src/bench: see docs/performance.md).
+     */
     public static final int BVH_THRESHOLD = 8;
     /** Widens box exits by 2γ₃ so rounding never culls a box the ray touches (pbrt-v4 §6.8). */
     private static final double BOX_ROBUST = 1 + 2 * (3 * 0x1p-53) / (1 - 3 * 0x1p-53);
 
     private final SceneGeometry g;
-    private final Bvh bvh;
-    private final int[] stack = new int[2 * Bvh.MAX_DEPTH + 8];
+    private final BvhTree top;
+    private final BvhTree[] meshBvh;
+    private final boolean hasTriangles, hasBoxes;
+    private final int[] stack = new int[4 * BvhTree.MAX_DEPTH + 16];
 
     // the current ray and its precomputed forms
-    private double ox, oy, oz, dx, dy, dz, ix, iy, iz;
+    private double ox, oy, oz, dx, dy, dz, dd, ix, iy, iz;
     private int kx, ky, kz;
-    private double shx, shy, shz;
+    private double okx, oky, okz, shx, shy, shz;
+    // the world ray's, kept while the current ray is in an instance's space
+    private double sox, soy, soz, sdx, sdy, sdz, sdd, six, siy, siz, sokx, soky, sokz, sshx, sshy, sshz;
+    private int skx, sky, skz;
     // barycentrics of the last triangle hit by triangle(); whether sphere() last returned its far root
     private double ua, ub, uc;
     private boolean farRoot;
+    /** A sphere the queries skip (−1: none); see {@link #ignoreSphere}. */
+    private int ignoredSphere = -1;
+    // the nearest search in progress
+    private double best;
+    private boolean found;
+    private Hit out;
 
-    public Intersector(SceneGeometry g, Bvh bvh) {
+    public Intersector(SceneGeometry g, Bvh acc) {
         this.g = g;
-        this.bvh = bvh;
+        this.top = acc == null ? null : acc.top;
+        this.meshBvh = acc == null ? new BvhTree[g.meshes.length] : acc.meshes;
+        this.hasTriangles = g.instanceCount > 0;
+        boolean boxes = top != null;
+        for (BvhTree b : meshBvh) boxes |= b != null;
+        this.hasBoxes = boxes;
     }
 
-    /** The BVH to use for {@code g}, or null where a linear search is faster. */
-    public static Bvh accelerate(SceneGeometry g) {
-        return g.boundedCount() < BVH_THRESHOLD ? null : Bvh.build(g);
+    /** The BVHs to use for {@code g}: a tree for each level with at least {@link #BVH_THRESHOLD} primitives. */
+    public static Bvh accelerate(SceneGeometry g) { return accelerate(g, BVH_THRESHOLD); }
+
+    /** Trees for the levels with at least {@code threshold} primitives. */
+    static Bvh accelerate(SceneGeometry g, int threshold) {
+        BvhTree[] meshes = new BvhTree[g.meshes.length];
+        for (int i = 0; i < meshes.length; i++) {
+            Mesh m = g.meshes[i];
+            if (m.count >= threshold) meshes[i] = BvhTree.build(m.triangleBounds(), m.count);
+        }
+        BvhTree top = null;
+        int n = g.boundedCount();
+        if (n >= threshold) {
+            float[] bounds = new float[6 * n];
+            for (int i = 0; i < n; i++) g.bounds(i, bounds, 6 * i);
+            top = BvhTree.build(bounds, n);
+        }
+        return new Bvh(top, meshes);
     }
 
-    private void setRay(double ox, double oy, double oz, double dx, double dy, double dz) {
+    /** Makes (o, d) the current ray; package-private for the micro-benchmarks of the single tests. */
+    void setRay(double ox, double oy, double oz, double dx, double dy, double dz) {
         this.ox = ox;
         this.oy = oy;
         this.oz = oz;
         this.dx = dx;
         this.dy = dy;
         this.dz = dz;
-        ix = 1 / dx;
-        iy = 1 / dy;
-        iz = 1 / dz;
+        dd = dx * dx + dy * dy + dz * dz;
+        if (hasBoxes) { // the slab tests' reciprocals: not needed where every level is linear
+            ix = 1 / dx;
+            iy = 1 / dy;
+            iz = 1 / dz;
+        }
+        if (!hasTriangles) return;
         // watertight triangle set-up (Woop, Benthin, Wald, JCGT 2013): shear so the ray is +z
         double ax = Math.abs(dx), ay = Math.abs(dy), az = Math.abs(dz);
         kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
@@ -61,52 +104,66 @@ public final class Intersector {
         shx = comp(kx, dx, dy, dz) / dkz;
         shy = comp(ky, dx, dy, dz) / dkz;
         shz = 1 / dkz;
+        okx = comp(kx, ox, oy, oz);
+        oky = comp(ky, ox, oy, oz);
+        okz = comp(kz, ox, oy, oz);
     }
 
     private static double comp(int k, double x, double y, double z) {
         return k == 0 ? x : k == 1 ? y : z;
     }
 
+    /** Takes the ray into instance {@code inst}'s space, keeping the world ray for {@link #leaveInstance()}. */
+    private void enterInstance(int inst) {
+        sox = ox; soy = oy; soz = oz; sdx = dx; sdy = dy; sdz = dz; sdd = dd; six = ix; siy = iy; siz = iz;
+        skx = kx; sky = ky; skz = kz; sokx = okx; soky = oky; sokz = okz; sshx = shx; sshy = shy; sshz = shz;
+        final double[] w = g.worldToInstance;
+        int o = 12 * inst;
+        setRay(w[o] * ox + w[o + 1] * oy + w[o + 2] * oz + w[o + 3],
+                w[o + 4] * ox + w[o + 5] * oy + w[o + 6] * oz + w[o + 7],
+                w[o + 8] * ox + w[o + 9] * oy + w[o + 10] * oz + w[o + 11],
+                w[o] * dx + w[o + 1] * dy + w[o + 2] * dz,
+                w[o + 4] * dx + w[o + 5] * dy + w[o + 6] * dz,
+                w[o + 8] * dx + w[o + 9] * dy + w[o + 10] * dz);
+    }
+
+    private void leaveInstance() {
+        ox = sox; oy = soy; oz = soz; dx = sdx; dy = sdy; dz = sdz; dd = sdd; ix = six; iy = siy; iz = siz;
+        kx = skx; ky = sky; kz = skz; okx = sokx; oky = soky; okz = sokz; shx = sshx; shy = sshy; shz = sshz;
+    }
+
+    /**
+     * From now on, queries skip sphere {@code i} (−1: none). For rays that leave the outside
+     * of sphere i, which cannot meet it again at t > 0 (a convex surface), so testing it is
+     * wasted work.
+     */
+    public void ignoreSphere(int i) { ignoredSphere = i; }
+
     /** Finds the nearest hit in (tMin, tMax); fills {@code hit} and returns true if there is one. */
     public boolean nearest(double ox, double oy, double oz, double dx, double dy, double dz,
             double tMin, double tMax, Hit hit) {
         setRay(ox, oy, oz, dx, dy, dz);
-        double best = tMax;
-        boolean found = false;
-        if (bvh == null) {
-            for (int i = 0, n = g.boundedCount(); i < n; i++) {
-                double t = primitive(i, tMin, best);
-                if (t < best) {
-                    best = t;
-                    record(hit, i, t);
-                    found = true;
-                }
-            }
-        } else if (bvh.nodeCount > 0) {
+        best = tMax;
+        found = false;
+        out = hit;
+        if (top == null) {
+            for (int i = 0, n = g.boundedCount(); i < n; i++) nearestPrimitive(i, tMin, 0);
+        } else if (top.nodeCount > 0) {
             int sp = 0, node = 0;
-            final double[] box = bvh.box;
+            final float[] box = top.box;
             while (true) {
                 if (boxHit(box, 6 * node, tMin, best)) {
-                    int c = bvh.count[node];
-                    if (c > 0) {
-                        int first = bvh.link[node];
-                        for (int k = first; k < first + c; k++) {
-                            int p = bvh.primitives[k];
-                            double t = primitive(p, tMin, best);
-                            if (t < best) {
-                                best = t;
-                                record(hit, p, t);
-                                found = true;
-                            }
-                        }
+                    int info = top.info[node];
+                    if (info >>> 2 != 0) {
+                        int first = top.link[node];
+                        for (int k = first, end = first + (info >>> 2); k < end; k++) nearestPrimitive(top.primitives[k], tMin, sp);
                     } else {
-                        int a = bvh.axis[node];
-                        boolean negative = a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0;
-                        if (negative) {
+                        int a = info & 3; // visit the child nearer the ray's origin first
+                        if (a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0) {
                             stack[sp++] = node + 1;
-                            node = bvh.link[node];
+                            node = top.link[node];
                         } else {
-                            stack[sp++] = bvh.link[node];
+                            stack[sp++] = top.link[node];
                             node = node + 1;
                         }
                         continue;
@@ -126,7 +183,77 @@ public final class Intersector {
                 found = true;
             }
         }
+        out = null;
         return found;
+    }
+
+    private void nearestPrimitive(int p, double tMin, int sp) {
+        if (p < g.sphereCount) {
+            if (p == ignoredSphere) return;
+            double t = sphere(p, tMin, best);
+            if (t < best) {
+                best = t;
+                out.t = t;
+                out.kind = Hit.SPHERE;
+                out.index = p;
+                out.inside = farRoot;
+                found = true;
+            }
+        } else {
+            nearestInInstance(p - g.sphereCount, tMin, sp);
+        }
+    }
+
+    /** The nearest search over one instance's mesh, its stack above {@code base}. */
+    private void nearestInInstance(int inst, double tMin, int base) {
+        boolean moved = !g.instanceIdentity[inst];
+        if (moved) enterInstance(inst);
+        int meshIndex = g.instanceMesh[inst];
+        Mesh mesh = g.meshes[meshIndex];
+        BvhTree b = meshBvh[meshIndex];
+        if (b == null) {
+            for (int i = 0; i < mesh.count; i++) nearestTriangle(mesh, inst, i, tMin);
+        } else {
+            int sp = base, node = 0;
+            final float[] box = b.box;
+            while (true) {
+                if (boxHit(box, 6 * node, tMin, best)) {
+                    int info = b.info[node];
+                    if (info >>> 2 != 0) {
+                        int first = b.link[node];
+                        for (int k = first, end = first + (info >>> 2); k < end; k++) nearestTriangle(mesh, inst, b.primitives[k], tMin);
+                    } else {
+                        int a = info & 3; // visit the child nearer the ray's origin first
+                        if (a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0) {
+                            stack[sp++] = node + 1;
+                            node = b.link[node];
+                        } else {
+                            stack[sp++] = b.link[node];
+                            node = node + 1;
+                        }
+                        continue;
+                    }
+                }
+                if (sp == base) break;
+                node = stack[--sp];
+            }
+        }
+        if (moved) leaveInstance();
+    }
+
+    private void nearestTriangle(Mesh mesh, int inst, int i, double tMin) {
+        double t = triangle(mesh, i, tMin, best);
+        if (t < best) {
+            best = t;
+            out.t = t;
+            out.kind = Hit.TRIANGLE;
+            out.instance = inst;
+            out.index = i;
+            out.wa = ua;
+            out.wb = ub;
+            out.wc = uc;
+            found = true;
+        }
     }
 
     /** Whether any surface lies at t in (tMin, tMax) along the ray. */
@@ -134,23 +261,23 @@ public final class Intersector {
             double tMin, double tMax) {
         setRay(ox, oy, oz, dx, dy, dz);
         for (int i = 0; i < g.planeCount; i++) if (plane(i, tMin, tMax) < tMax) return true;
-        if (bvh == null) {
-            for (int i = 0, n = g.boundedCount(); i < n; i++) if (primitive(i, tMin, tMax) < tMax) return true;
+        if (top == null) {
+            for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, 0)) return true;
             return false;
         }
-        if (bvh.nodeCount == 0) return false;
+        if (top.nodeCount == 0) return false;
         int sp = 0, node = 0;
-        final double[] box = bvh.box;
+        final float[] box = top.box;
         while (true) {
             if (boxHit(box, 6 * node, tMin, tMax)) {
-                int c = bvh.count[node];
-                if (c > 0) {
-                    int first = bvh.link[node];
-                    for (int k = first; k < first + c; k++) {
-                        if (primitive(bvh.primitives[k], tMin, tMax) < tMax) return true;
+                int info = top.info[node];
+                if (info >>> 2 != 0) {
+                    int first = top.link[node];
+                    for (int k = first, end = first + (info >>> 2); k < end; k++) {
+                        if (occludedBy(top.primitives[k], tMin, tMax, sp)) return true;
                     }
                 } else {
-                    stack[sp++] = bvh.link[node];
+                    stack[sp++] = top.link[node];
                     node = node + 1;
                     continue;
                 }
@@ -160,26 +287,45 @@ public final class Intersector {
         }
     }
 
-    private void record(Hit hit, int p, double t) {
-        hit.t = t;
-        if (p < g.sphereCount) {
-            hit.kind = Hit.SPHERE;
-            hit.index = p;
-            hit.inside = farRoot;
-        } else {
-            hit.kind = Hit.TRIANGLE;
-            hit.index = p - g.sphereCount;
-            hit.wa = ua;
-            hit.wb = ub;
-            hit.wc = uc;
+    private boolean occludedBy(int p, double tMin, double tMax, int sp) {
+        if (p < g.sphereCount) return p != ignoredSphere && sphere(p, tMin, tMax) < tMax;
+        int inst = p - g.sphereCount;
+        boolean moved = !g.instanceIdentity[inst];
+        if (moved) enterInstance(inst);
+        boolean hit = occludedInMesh(g.instanceMesh[inst], tMin, tMax, sp);
+        if (moved) leaveInstance();
+        return hit;
+    }
+
+    private boolean occludedInMesh(int meshIndex, double tMin, double tMax, int base) {
+        Mesh mesh = g.meshes[meshIndex];
+        BvhTree b = meshBvh[meshIndex];
+        if (b == null) {
+            for (int i = 0; i < mesh.count; i++) if (triangle(mesh, i, tMin, tMax) < tMax) return true;
+            return false;
+        }
+        int sp = base, node = 0;
+        final float[] box = b.box;
+        while (true) {
+            if (boxHit(box, 6 * node, tMin, tMax)) {
+                int info = b.info[node];
+                if (info >>> 2 != 0) {
+                    int first = b.link[node];
+                    for (int k = first, end = first + (info >>> 2); k < end; k++) {
+                        if (triangle(mesh, b.primitives[k], tMin, tMax) < tMax) return true;
+                    }
+                } else {
+                    stack[sp++] = b.link[node];
+                    node = node + 1;
+                    continue;
+                }
+            }
+            if (sp == base) return false;
+            node = stack[--sp];
         }
     }
 
-    private double primitive(int p, double tMin, double tMax) {
-        return p < g.sphereCount ? sphere(p, tMin, tMax) : triangle(p - g.sphereCount, tMin, tMax);
-    }
-
-    private boolean boxHit(double[] b, int o, double tMin, double tMax) {
+    boolean boxHit(float[] b, int o, double tMin, double tMax) {
         // slab test; a NaN from 0·∞ (ray in a slab's plane) fails both comparisons and is ignored
         double t0 = (b[o] - ox) * ix, t1 = (b[o + 3] - ox) * ix;
         if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
@@ -209,6 +355,16 @@ public final class Intersector {
      * as c/q, and a discriminant within rounding of 0 taken as a tangent hit. Returns t, or +∞ if no root lies in (tMin, tMax).
      */
     double sphere(int i, double tMin, double tMax) {
+        final double[] w = g.sphereBall;
+        final double r2 = w[4 * i + 3];
+        if (r2 > 0) {
+            // a round sphere: the cheap rejections below in world space (the same tests
+            // scaled by r⁴), without taking the ray into the sphere's space first
+            double cx = ox - w[4 * i], cy = oy - w[4 * i + 1], cz = oz - w[4 * i + 2];
+            double b = cx * dx + cy * dy + cz * dz, oc2 = cx * cx + cy * cy + cz * cz, cc = oc2 - r2;
+            if (b * b - dd * cc < -1e-9 * (b * b + dd * (oc2 + r2))) return Double.POSITIVE_INFINITY;
+            if (b > 0 && cc > 1e-9 * oc2 && tMin >= 0) return Double.POSITIVE_INFINITY;
+        }
         final double[] a = g.sphereToUnit;
         int o = 12 * i;
         double fx = a[o] * ox + a[o + 1] * oy + a[o + 2] * oz + a[o + 3];
@@ -217,6 +373,16 @@ public final class Intersector {
         double gx = a[o] * dx + a[o + 1] * dy + a[o + 2] * dz;
         double gy = a[o + 4] * dx + a[o + 5] * dy + a[o + 6] * dz;
         double gz = a[o + 8] * dx + a[o + 9] * dy + a[o + 10] * dz;
+        // Cheap rejections before the robust roots, each far outside their rounding: the
+        // classic discriminant (f·g)² − (g·g)(f·f − 1) clearly negative (a miss; the robust
+        // test below decides every case within 1e-9 of tangent), or the origin clearly
+        // outside and moving away (both roots negative, and tMin ≥ 0).
+        double gg = gx * gx + gy * gy + gz * gz, fg = fx * gx + fy * gy + fz * gz, f2 = fx * fx + fy * fy + fz * fz;
+        double c2 = f2 - 1;
+        if (!(r2 > 0)) {
+            if (fg * fg - gg * c2 < -1e-9 * (fg * fg + gg * (f2 + 1))) return Double.POSITIVE_INFINITY;
+            if (fg > 0 && c2 > 1e-9 * f2 && tMin >= 0) return Double.POSITIVE_INFINITY;
+        }
         double len = Math.sqrt(gx * gx + gy * gy + gz * gz);
         double ux = gx / len, uy = gy / len, uz = gz / len;
         double b = fx * ux + fy * uy + fz * uz;
@@ -231,8 +397,10 @@ public final class Intersector {
         }
         double q = -(b + Math.copySign(Math.sqrt(disc), b));
         double c = ff - 1;
-        double s0 = q, s1 = q != 0 ? c / q : 0;
-        if (s0 > s1) { double s = s0; s0 = s1; s1 = s; }
+        double r = q != 0 ? c / q : 0;
+        // min/max rather than a compare-and-swap: which root is nearer depends on the ray, and
+        // a branch the JIT saw go one way only in the first tiles costs a deoptimisation later
+        double s0 = Math.min(q, r), s1 = Math.max(q, r);
         double t0 = s0 / len, t1 = s1 / len;
         if (t0 > tMin && t0 < tMax) {
             farRoot = false;
@@ -249,17 +417,19 @@ public final class Intersector {
      * Watertight ray/triangle test (Woop, Benthin, Wald 2013): the triangle is sheared into
      * the ray's frame and the three edge functions are evaluated there; a point on an edge or
      * vertex shared by two triangles is inside at least one of them. The distance t is then
-     * taken from the plane equation with the unit facet normal rather than from the sheared
-     * coordinates: it is exact for axis-aligned triangles and a few ulps closer in general,
-     * which matters where a shadow ray's crossing lies right at the reference's 0.001 cut-off
-     * (the course's checkerboard). Returns t (and sets the barycentrics) or +∞.
+     * taken from the plane equation, t = (a − o)·n / (d·n), with n the facet normal scaled to
+     * a largest component of ±1, rather than from the sheared coordinates: it is exact for
+     * axis-aligned triangles and a few ulps closer in general, which matters where a shadow
+     * ray's crossing lies right at the reference's 0.001 cut-off (the course's checkerboard).
+     * Returns t (and sets the barycentrics) or +∞.
      */
-    double triangle(int i, double tMin, double tMax) {
-        final double[] p = g.triangleCorners;
-        int o = 9 * i;
-        double ax = p[o + kx] - comp(kx, ox, oy, oz), ay = p[o + ky] - comp(ky, ox, oy, oz), az = p[o + kz] - comp(kz, ox, oy, oz);
-        double bx = p[o + 3 + kx] - comp(kx, ox, oy, oz), by = p[o + 3 + ky] - comp(ky, ox, oy, oz), bz = p[o + 3 + kz] - comp(kz, ox, oy, oz);
-        double cx = p[o + 6 + kx] - comp(kx, ox, oy, oz), cy = p[o + 6 + ky] - comp(ky, ox, oy, oz), cz = p[o + 6 + kz] - comp(kz, ox, oy, oz);
+    double triangle(Mesh mesh, int i, double tMin, double tMax) {
+        final double[] p = mesh.vertices;
+        final int[] c = mesh.corners;
+        int a = 6 * c[3 * i], b = 6 * c[3 * i + 1], e = 6 * c[3 * i + 2];
+        double ax = p[a + kx] - okx, ay = p[a + ky] - oky, az = p[a + kz] - okz;
+        double bx = p[b + kx] - okx, by = p[b + ky] - oky, bz = p[b + kz] - okz;
+        double cx = p[e + kx] - okx, cy = p[e + ky] - oky, cz = p[e + kz] - okz;
         ax -= shx * az;
         ay -= shy * az;
         bx -= shx * bz;
@@ -272,15 +442,31 @@ public final class Intersector {
         if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return Double.POSITIVE_INFINITY;
         double det = u + v + w;
         if (det == 0) return Double.POSITIVE_INFINITY;
-        // t from the plane equation with the unit facet normal: (a − o)·n / (d·n)
-        final double[] fn = g.triangleFacet;
-        double nx = fn[3 * i], ny = fn[3 * i + 1], nz = fn[3 * i + 2];
-        double t = ((p[o] - ox) * nx + (p[o + 1] - oy) * ny + (p[o + 2] - oz) * nz) / (dx * nx + dy * ny + dz * nz);
+        if (!inRange((u * az + v * bz + w * cz) * shz / det, tMin, tMax)) return Double.POSITIVE_INFINITY;
+        double t = planeDistance(p, a, b, e);
         if (!(t > tMin && t < tMax)) return Double.POSITIVE_INFINITY;
         ua = u / det;
         ub = v / det;
         uc = w / det;
         return t;
+    }
+
+    /** A margin around the range for the sheared-space t, which is only a filter before the exact one. */
+    private static boolean inRange(double t, double tMin, double tMax) {
+        double slack = 1e-9 * Math.abs(t);
+        return t > tMin - slack && t < tMax + slack;
+    }
+
+    /** t where the ray meets the plane of corners a, b, c (offsets into p): (a − o)·n / (d·n). */
+    private double planeDistance(double[] p, int a, int b, int c) {
+        double e1x = p[b] - p[a], e1y = p[b + 1] - p[a + 1], e1z = p[b + 2] - p[a + 2];
+        double e2x = p[c] - p[a], e2y = p[c + 1] - p[a + 1], e2z = p[c + 2] - p[a + 2];
+        double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+        double scale = 1 / Math.max(Math.abs(nx), Math.max(Math.abs(ny), Math.abs(nz)));
+        nx *= scale;
+        ny *= scale;
+        nz *= scale;
+        return ((p[a] - ox) * nx + (p[a + 1] - oy) * ny + (p[a + 2] - oz) * nz) / (dx * nx + dy * ny + dz * nz);
     }
 
     /** Ray against plane i: t = (q − o)·n / (d·n); a ray parallel to the plane misses it. */

@@ -54,7 +54,7 @@ public final class Main implements Callable<Integer> {
     private Path output;
 
     @Option(names = "--size", paramLabel = "WxH", converter = SizeConverter.class, description = "image size (default: 512x512)")
-    private Size size = new Size(512, 512);
+    Size size = new Size(512, 512);
 
     @Option(names = "--threads", paramLabel = "N", description = "render threads (default: all cores, ${DEFAULT-VALUE}); the image is the same for any N")
     private int threads = Runtime.getRuntime().availableProcessors();
@@ -90,13 +90,11 @@ public final class Main implements Callable<Integer> {
 
     /** Runs the command line as {@code main} would, messages to {@code err}; returns the exit status. */
     public static int run(String[] args, PrintStream err) {
+        Main direct = FastPath.parse(args, err);
+        if (direct != null) return direct.callReportingErrors();
         CommandLine cl = new CommandLine(new Main(err));
         cl.setErr(new java.io.PrintWriter(err, true));
-        cl.setExecutionExceptionHandler((e, cmd, parsed) -> {
-            err.println("rt: internal error: " + e + " (please report it, with the scene)");
-            if (System.getenv("RT_DEBUG") != null) e.printStackTrace(err);
-            return ExitCode.INTERNAL;
-        });
+        cl.setExecutionExceptionHandler((e, cmd, parsed) -> crashed(e, err));
         cl.setParameterExceptionHandler((e, a) -> {
             err.println("rt: " + e.getMessage());
             err.println("Try 'rt --help' for the options.");
@@ -104,14 +102,21 @@ public final class Main implements Callable<Integer> {
         });
         try {
             return cl.execute(args);
-        } catch (OutOfMemoryError e) { // picocli hands on Errors; no stack trace reaches the user
+        } catch (Error e) { // picocli hands on Errors; no stack trace reaches the user
+            return crashed(e, err);
+        }
+    }
+
+    /** The one-line report of a failure inside rt (a bug, or memory too small for the scene). */
+    private static int crashed(Throwable e, PrintStream err) {
+        if (e instanceof OutOfMemoryError) {
             err.println("rt: out of memory: the scene needs more than the " + (Runtime.getRuntime().maxMemory() >> 20)
                     + " MB Java was given (run java -Xmx...)");
-            return ExitCode.INTERNAL;
-        } catch (StackOverflowError e) {
+        } else {
             err.println("rt: internal error: " + e + " (please report it, with the scene)");
-            return ExitCode.INTERNAL;
+            if (System.getenv("RT_DEBUG") != null) e.printStackTrace(err);
         }
+        return ExitCode.INTERNAL;
     }
 
     @Override
@@ -148,8 +153,20 @@ public final class Main implements Callable<Integer> {
         if (window) return showWindow(read.scene(), options);
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
+        rt.scene.Camera camera = read.scene().camera();
+        int lines = read.lines();
+        read = null; // the renderer keeps what it needs: let the scene model go before the BVH build
+        renderer.prepare();
         long renderStart = System.nanoTime();
-        Image image = renderer.render(read.scene().camera());
+        Image image;
+        if (Terminal.isTerminal(2)) {
+            int tiles = Renderer.tileCount(options.width(), options.height());
+            ProgressBar bar = new ProgressBar(err, tiles);
+            image = renderer.render(camera, options.width(), options.height(), options.samples(), () -> false, bar);
+            bar.finish();
+        } else {
+            image = renderer.render(camera);
+        }
         long renderNanos = System.nanoTime() - renderStart;
 
         try (OutputStream out = output == null
@@ -162,9 +179,10 @@ public final class Main implements Callable<Integer> {
         }
         if (stats) {
             RayStats r = renderer.lastStats();
-            err.printf("rt: %d lines read in %.1f ms%n", read.lines(), readNanos / 1e6);
-            err.printf("rt: %d primitives, %d BVH nodes built in %.1f ms (scene set-up %.1f ms)%n",
-                    renderer.primitiveCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,
+            err.printf("rt: %d lines read in %.1f ms%n", lines, readNanos / 1e6);
+            err.printf("rt: %d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
+                    + " (scene set-up %.1f ms)%n", renderer.primitiveCount(), renderer.storedTriangleCount(),
+                    renderer.meshInstanceCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,
                     (renderStart - compileStart) / 1e6);
             err.printf("rt: rays: %d primary, %d shadow, %d reflection%n", r.primary(), r.shadow(), r.reflection());
             err.printf("rt: render %.1f ms with %d threads, %.2f M rays/s%n", renderNanos / 1e6, threads,
@@ -188,6 +206,67 @@ public final class Main implements Callable<Integer> {
     private int noDisplay(String why) {
         err.println("rt: --window cannot open a window: " + why);
         return ExitCode.IO;
+    }
+
+    /** {@link #call()} with the execution exception handler's behaviour, for the fast path. */
+    private int callReportingErrors() {
+        try {
+            return call();
+        } catch (Exception | Error e) {
+            return crashed(e, err);
+        }
+    }
+
+    /**
+     * The common command lines (no arguments, or only well-formed options and files) parsed
+     * by hand: picocli's reflection and class loading cost about 0.1 s of a 0.3 s run.
+     * Anything else (help, version, a bad or unknown option) returns null and goes to picocli,
+     * which owns every message.
+     */
+    static final class FastPath {
+        private FastPath() {}
+
+        static Main parse(String[] args, PrintStream err) {
+            Main m = new Main(err);
+            try {
+                for (int i = 0; i < args.length; i++) {
+                    String a = args[i];
+                    String value = null;
+                    int eq = a.indexOf('=');
+                    if (a.startsWith("--") && eq > 0) {
+                        value = a.substring(eq + 1);
+                        a = a.substring(0, eq);
+                    }
+                    switch (a) {
+                        case "--precise" -> { if (value != null) return null; m.precise = true; }
+                        case "--strict" -> { if (value != null) return null; m.strict = true; }
+                        case "--stats" -> { if (value != null) return null; m.stats = true; }
+                        case "--adaptive" -> { if (value != null) return null; m.adaptive = true; }
+                        case "-o", "--output", "--size", "--threads", "--spp", "--threshold" -> {
+                            if (value == null) {
+                                if (i + 1 >= args.length) return null;
+                                value = args[++i];
+                            }
+                            if (value.isEmpty() || value.startsWith("-")) return null;
+                            switch (a) {
+                                case "--size" -> m.size = new SizeConverter().convert(value);
+                                case "--threads" -> m.threads = Integer.parseInt(value);
+                                case "--spp" -> m.samples = Integer.parseInt(value);
+                                case "--threshold" -> m.threshold = Double.parseDouble(value);
+                                default -> m.output = Path.of(value);
+                            }
+                        }
+                        default -> {
+                            if (a.startsWith("-") || value != null) return null;
+                            m.files.add(Path.of(a));
+                        }
+                    }
+                }
+            } catch (RuntimeException e) { // a malformed value: picocli reports it
+                return null;
+            }
+            return m;
+        }
     }
 
     private int usage(String message) {

@@ -30,51 +30,67 @@ public final class Renderer {
     private final RenderOptions options;
     private volatile RayStats lastStats = new RayStats(0, 0, 0);
 
-    public Renderer(Scene scene, RenderOptions options) {
-        this.data = new SceneData(scene, options.mode());
+    public Renderer(Scene scene, RenderOptions options) { this(scene, options, true); }
+
+    /** {@code skipWork = false}: the brute-force path that tests compare the skips against. */
+    Renderer(Scene scene, RenderOptions options, boolean skipWork) {
+        this.data = new SceneData(scene, options.mode(), skipWork);
         this.options = options;
     }
 
     public RenderOptions options() { return options; }
-    public int primitiveCount() { return data.geometry.boundedCount() + data.geometry.planeCount(); }
-    public int bvhNodeCount() { return data.bvh == null ? 0 : data.bvh.nodeCount(); }
-    public long bvhBuildNanos() { return data.bvhBuildNanos; }
+    /** Spheres, placed triangles (every instance's copies) and planes. */
+    public long primitiveCount() {
+        return data.geometry.sphereCount() + data.geometry.placedTriangleCount() + data.geometry.planeCount();
+    }
+    /** Triangles stored once per mesh, however often placed. */
+    public long storedTriangleCount() { return data.geometry.storedTriangleCount(); }
+    public int meshInstanceCount() { return data.geometry.instanceCount(); }
+    public int bvhNodeCount() { return data.acceleration().nodeCount(); }
+    public long bvhBuildNanos() { prepare(); return data.bvhBuildNanos(); }
+
+    /**
+     * Builds the BVHs now (the first render does it otherwise). Callers with a big scene can
+     * drop their references to the {@link Scene} first: the renderer keeps none.
+     */
+    public void prepare() { data.acceleration(); }
+    /** The number of tiles a render of this size has: the total that {@code tileDone} counts up to. */
+    public static int tileCount(int width, int height) {
+        return ((width + TILE - 1) / TILE) * ((height + TILE - 1) / TILE);
+    }
+
     /** The rays cast by the last completed render. */
     public RayStats lastStats() { return lastStats; }
 
-    public Image render(Camera camera) { return render(camera, options.width(), options.height(), options.samples(), () -> false, t -> {}); }
+    public Image render(Camera camera) { return render(camera, options.width(), options.height(), options.samples(), NEVER, NO_PROGRESS); }
+
+    // classes, not lambdas: the first lambda's bootstrap costs tens of ms at start-up
+    private static final BooleanSupplier NEVER = new BooleanSupplier() {
+        @Override public boolean getAsBoolean() { return false; }
+    };
+    private static final IntConsumer NO_PROGRESS = new IntConsumer() {
+        @Override public void accept(int tiles) {}
+    };
 
     /**
      * Renders with the given camera and size; returns null if {@code cancelled} turned true
      * first. {@code tileDone} is called (from worker threads) with the count of finished tiles.
+     * The calling thread renders too, beside threads − 1 workers.
      */
     public Image render(Camera camera, int width, int height, int samples, BooleanSupplier cancelled, IntConsumer tileDone) {
         if (options.adaptive()) return renderAdaptive(camera, width, height, samples, cancelled);
         int[] rgb = new int[width * height];
         int tilesX = (width + TILE - 1) / TILE, tilesY = (height + TILE - 1) / TILE, tiles = tilesX * tilesY;
-        AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
         int threads = Math.max(1, Math.min(options.threads(), tiles));
+        TileQueue queue = new TileQueue(data, camera, width, height, samples, tilesX, tiles, rgb, cancelled, tileDone);
         Tracer[] tracers = new Tracer[threads];
         Thread[] workers = new Thread[threads];
-        for (int w = 0; w < threads; w++) {
-            Tracer tracer = tracers[w] = new Tracer(data);
-            Runnable job = () -> {
-                PixelSampler sampler = new PixelSampler(camera, width, height, samples, tracer);
-                for (int tile; (tile = next.getAndIncrement()) < tiles && !cancelled.getAsBoolean(); ) {
-                    int x0 = (tile % tilesX) * TILE, y0 = (tile / tilesX) * TILE;
-                    for (int y = y0; y < Math.min(y0 + TILE, height); y++) {
-                        for (int x = x0; x < Math.min(x0 + TILE, width); x++) rgb[y * width + x] = sampler.pixel(x, y);
-                    }
-                    tileDone.accept(done.incrementAndGet());
-                }
-            };
-            if (threads == 1) {
-                job.run();
-            } else {
-                workers[w] = new Thread(job, "rt-render-" + w);
-                workers[w].start();
-            }
+        data.acceleration(); // built once, before the threads start
+        for (int w = 1; w < threads; w++) {
+            workers[w] = new Thread(queue.job(tracers, w), "rt-render-".concat(String.valueOf(w)));
+            workers[w].start();
         }
+        queue.job(tracers, 0).run();
         for (Thread t : workers) {
             if (t == null) continue;
             try {
@@ -84,6 +100,7 @@ public final class Renderer {
                 return null;
             }
         }
+        AtomicInteger done = queue.done;
         if (cancelled.getAsBoolean() && done.get() < tiles) return null;
         RayStats stats = new RayStats(0, 0, 0);
         for (Tracer t : tracers) stats = stats.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
@@ -97,6 +114,68 @@ public final class Renderer {
         if (image != null) lastStats = sampler.stats();
         return image;
     }
+
+    /** The tiles of one render, handed out to the threads that ask for work. */
+    private static final class TileQueue {
+        final SceneData data;
+        final Camera camera;
+        final int width, height, samples, tilesX, tiles, stride;
+        final int[] rgb;
+        final BooleanSupplier cancelled;
+        final IntConsumer tileDone;
+        final AtomicInteger next = new AtomicInteger(), done = new AtomicInteger();
+
+        TileQueue(SceneData data, Camera camera, int width, int height, int samples, int tilesX, int tiles, int[] rgb,
+                BooleanSupplier cancelled, IntConsumer tileDone) {
+            this.data = data;
+            this.camera = camera;
+            this.width = width;
+            this.height = height;
+            this.samples = samples;
+            this.tilesX = tilesX;
+            this.tiles = tiles;
+            this.stride = scatterStride(tiles);
+            this.rgb = rgb;
+            this.cancelled = cancelled;
+            this.tileDone = tileDone;
+        }
+
+        /**
+         * Worker w: makes its own tracer, so that its hot fields are allocated by (and lie
+         * near) the thread that writes them, not beside another thread's.
+         */
+        Runnable job(Tracer[] tracers, int w) {
+            return new Runnable() {
+                @Override public void run() { work(tracers[w] = new Tracer(data)); }
+            };
+        }
+
+        void work(Tracer tracer) {
+            PixelSampler sampler = new PixelSampler(camera, width, height, samples, tracer);
+            for (int k; (k = next.getAndIncrement()) < tiles && !cancelled.getAsBoolean(); ) {
+                int tile = (int) ((long) k * stride % tiles);
+                int x0 = (tile % tilesX) * TILE, y0 = (tile / tilesX) * TILE;
+                for (int y = y0; y < Math.min(y0 + TILE, height); y++) {
+                    for (int x = x0; x < Math.min(x0 + TILE, width); x++) rgb[y * width + x] = sampler.pixel(x, y);
+                }
+                tileDone.accept(done.incrementAndGet());
+            }
+        }
+    }
+
+    /**
+     * Tiles are taken in the order k·stride mod tiles, a stride near tiles/φ and coprime with
+     * it, so the first tiles rendered are spread over the whole image. The JIT compiles the
+     * hot loops from the profile of the first few thousand rays; a profile taken from the
+     * sky alone would omit the branches that hits take and cost a deoptimisation later.
+     */
+    static int scatterStride(int tiles) {
+        int s = Math.max(1, (int) Math.round(tiles * 0.6180339887));
+        while (gcd(s, tiles) != 1) s++;
+        return s;
+    }
+
+    private static int gcd(int a, int b) { return b == 0 ? a : gcd(b, a % b); }
 
     /** Casts the rays of one pixel and averages them. */
     static final class PixelSampler {

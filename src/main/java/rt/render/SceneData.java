@@ -1,5 +1,6 @@
 package rt.render;
 
+import java.util.ArrayList;
 import java.util.List;
 import rt.accel.Bvh;
 import rt.accel.Intersector;
@@ -16,7 +17,7 @@ import rt.scene.Settings;
  */
 final class SceneData {
     final SceneGeometry geometry;
-    final Bvh bvh;
+    private volatile Bvh bvh;
     final boolean precise, diffuse, specular, shadows;
     final double ambient;
     final long maxDepth;
@@ -25,13 +26,19 @@ final class SceneData {
     /** Per light: the position of a point light, the unit direction towards a directional one. */
     final double[] lightVector;
     final double[] lightIntensity;
-    final long bvhBuildNanos;
+    private long bvhBuildNanos;
+    /**
+     * True except in tests: false casts every ray the work-skipping rules avoid (shadow
+     * rays that cannot matter, mirror rays of k_s = 0, lights of intensity 0, the light
+     * loop of an ambient-only scene) and ignores the result, to prove the skips change no byte.
+     */
+    final boolean skipWork;
 
-    SceneData(Scene scene, Mode mode) {
+    SceneData(Scene scene, Mode mode) { this(scene, mode, true); }
+
+    SceneData(Scene scene, Mode mode, boolean skipWork) {
+        this.skipWork = skipWork;
         geometry = SceneGeometry.of(scene);
-        long start = System.nanoTime();
-        bvh = Intersector.accelerate(geometry);
-        bvhBuildNanos = System.nanoTime() - start;
         Settings st = scene.settings();
         precise = mode == Mode.PRECISE;
         diffuse = st.diffuse();
@@ -39,7 +46,8 @@ final class SceneData {
         shadows = st.shadows();
         ambient = st.ambient();
         maxDepth = Math.min(st.mirrorDepth(), Renderer.MAX_MIRROR_DEPTH);
-        List<Light> lit = scene.lights().stream().filter(l -> l.intensity() > 0).toList();
+        List<Light> lit = new ArrayList<>(); // a loop, not a stream: streams cost class loading at start-up
+        for (Light l : scene.lights()) if (l.intensity() > 0 || !skipWork) lit.add(l);
         lightCount = lit.size();
         lightIsPoint = new boolean[lightCount];
         lightVector = new double[3 * lightCount];
@@ -59,4 +67,25 @@ final class SceneData {
             }
         }
     }
+
+    /**
+     * The BVHs, built on first use rather than with the rest: by then the caller can have
+     * let go of the {@link Scene} (whose surface records a big mesh no longer needs), so
+     * the build's scratch memory does not add to theirs.
+     */
+    Bvh acceleration() {
+        Bvh a = bvh;
+        if (a != null) return a;
+        synchronized (this) {
+            if (bvh == null) {
+                long start = System.nanoTime();
+                bvh = Intersector.accelerate(geometry);
+                bvhBuildNanos = System.nanoTime() - start;
+            }
+            return bvh;
+        }
+    }
+
+    /** Time the BVH build took (0 before it). */
+    synchronized long bvhBuildNanos() { return bvhBuildNanos; }
 }

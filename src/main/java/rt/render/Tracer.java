@@ -29,23 +29,27 @@ final class Tracer {
     private final SceneData s;
     private final Intersector isect;
     private final Hit hit = new Hit();
+    /** Scratch for {@link SceneGeometry#triangleNormals}: facet normal, then three corner normals. */
+    private final double[] triangleNormals = new double[12];
     long primaryRays, shadowRays, reflectionRays;
     /** Colours that were NaN or infinite before clamping: always 0 unless a bug (RTS-SPEC §5; read by tests). */
     long nonFiniteColours;
 
     Tracer(SceneData s) {
         this.s = s;
-        this.isect = new Intersector(s.geometry, s.bvh);
+        this.isect = new Intersector(s.geometry, s.acceleration());
     }
 
     /** Colour of the ray o + t·d (t > 0) at recursion depth 0 into out[0..2]. */
     void tracePrimary(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
         primaryRays++;
-        trace(ox, oy, oz, dx, dy, dz, 0, 1, out);
+        trace(ox, oy, oz, dx, dy, dz, 0, 1, -1, out);
     }
 
+    /** {@code fromSphere}: the sphere whose outside the ray leaves (it cannot meet it again), or −1. */
     private void trace(double ox, double oy, double oz, double dx, double dy, double dz,
-            long depth, double weight, double[] out) {
+            long depth, double weight, int fromSphere, double[] out) {
+        isect.ignoreSphere(fromSphere);
         if (!isect.nearest(ox, oy, oz, dx, dy, dz, 0, Double.POSITIVE_INFINITY, hit)) {
             out[0] = out[1] = out[2] = 0;
             return;
@@ -86,21 +90,20 @@ final class Tracer {
                 material = g.planeMaterial[hit.index];
             }
             default -> {
-                int i = hit.index;
-                gx = g.triangleFacet[3 * i];
-                gy = g.triangleFacet[3 * i + 1];
-                gz = g.triangleFacet[3 * i + 2];
-                double[] n = g.triangleNormals;
-                int o = 9 * i;
-                if (n[o] == 0 && n[o + 1] == 0 && n[o + 2] == 0) { // flat
+                final double[] n = triangleNormals;
+                g.triangleNormals(hit.instance, hit.index, n);
+                gx = n[0];
+                gy = n[1];
+                gz = n[2];
+                if (n[3] == 0 && n[4] == 0 && n[5] == 0) { // flat
                     nx = gx;
                     ny = gy;
                     nz = gz;
                 } else { // curved: the linear blend of the unit corner normals
                     blended = true;
-                    nx = hit.wa * n[o] + hit.wb * n[o + 3] + hit.wc * n[o + 6];
-                    ny = hit.wa * n[o + 1] + hit.wb * n[o + 4] + hit.wc * n[o + 7];
-                    nz = hit.wa * n[o + 2] + hit.wb * n[o + 5] + hit.wc * n[o + 8];
+                    nx = hit.wa * n[3] + hit.wb * n[6] + hit.wc * n[9];
+                    ny = hit.wa * n[4] + hit.wb * n[7] + hit.wc * n[10];
+                    nz = hit.wa * n[5] + hit.wb * n[8] + hit.wc * n[11];
                     if (s.precise) { // classic Phong shading; reference mode keeps the blend's length
                         double inv = 1 / Math.sqrt(nx * nx + ny * ny + nz * nz);
                         nx *= inv;
@@ -108,12 +111,14 @@ final class Tracer {
                         nz *= inv;
                     }
                 }
-                material = g.triangleMaterial[i];
+                material = g.triangleMaterial(hit.instance, hit.index);
             }
         }
         // two-sided surfaces: both normals face the incoming ray (a sphere knows which side it
         // was met from, which stays right for tangent rays where the sign of g·d is noise)
+        boolean outside = true;
         if (hit.kind == Hit.SPHERE ? hit.inside : gx * dx + gy * dy + gz * dz > 0) {
+            outside = false;
             gx = -gx;
             gy = -gy;
             gz = -gz;
@@ -122,13 +127,18 @@ final class Tracer {
             nz = -nz;
         }
 
+        // Rays leaving a sphere's outside (shadow rays towards lights it faces, the mirror
+        // ray) cannot meet that sphere again, it being convex: skip testing it.
+        final int convexFrom = outside && hit.kind == Hit.SPHERE ? hit.index : -1;
+        isect.ignoreSphere(convexFrom);
+
         final double[] m = g.materials;
         final int mo = material * 10;
         final double ambient = s.ambient;
         double r = m[mo] * ambient, gr = m[mo + 1] * ambient, b = m[mo + 2] * ambient;
         final double ksr = m[mo + 6], ksg = m[mo + 7], ksb = m[mo + 8];
 
-        if (s.lightCount > 0 && (s.diffuse || s.specular)) {
+        if (s.lightCount > 0 && (s.diffuse || s.specular || !s.skipWork)) { // ambient only: no loop
             double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
             double vx = -dx / dlen, vy = -dy / dlen, vz = -dz / dlen;
             double offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, x, y, z);
@@ -151,10 +161,13 @@ final class Tracer {
                     lz = s.lightVector[lo + 2];
                 }
                 double nl = nx * lx + ny * ly + nz * lz;
-                if (!(nl > 0)) continue;
-                if (s.shadows && shadowed(x, y, z, gx, gy, gz, lx, ly, lz, toLightX, toLightY, toLightZ, point, offset)) {
+                boolean faces = nl > 0;
+                if (!faces && s.skipWork) continue; // n·l ≤ 0: no contribution, so no shadow ray
+                if ((s.shadows || !s.skipWork)
+                        && shadowed(x, y, z, gx, gy, gz, lx, ly, lz, toLightX, toLightY, toLightZ, point, offset) && s.shadows) {
                     continue;
                 }
+                if (!faces) continue;
                 double intensity = s.lightIntensity[L];
                 if (s.diffuse) {
                     double k = intensity * nl;
@@ -167,7 +180,7 @@ final class Tracer {
                     double hl = Math.sqrt(hx * hx + hy * hy + hz * hz);
                     double nh = hl == 0 ? 0 : (nx * hx + ny * hy + nz * hz) / hl;
                     if (nh > 0) {
-                        double k = intensity * Math.pow(nh, m[mo + 9]);
+                        double k = intensity * power(nh, m[mo + 9]);
                         r += ksr * k;
                         gr += ksg * k;
                         b += ksb * k;
@@ -177,7 +190,7 @@ final class Tracer {
         }
 
         double ks = Math.max(ksr, Math.max(ksg, ksb));
-        if (depth < s.maxDepth && ks > 0 && weight * ks >= NEGLIGIBLE_WEIGHT) {
+        if (depth < s.maxDepth && (ks > 0 || !s.skipWork) && (ks == 0 || weight * ks >= NEGLIGIBLE_WEIGHT)) {
             // r = d − 2(d·n)n with the unit shading normal and unit d
             double nlen = Math.sqrt(nx * nx + ny * ny + nz * nz);
             double ux = nx / nlen, uy = ny / nlen, uz = nz / nlen;
@@ -192,7 +205,7 @@ final class Tracer {
             boolean through = blended && rx * gx + ry * gy + rz * gz < 0;
             double side = through ? -offset : offset;
             reflectionRays++;
-            trace(x + side * gx, y + side * gy, z + side * gz, rx, ry, rz, depth + 1, weight * ks, out);
+            trace(x + side * gx, y + side * gy, z + side * gz, rx, ry, rz, depth + 1, weight * ks, convexFrom, out);
             r += ksr * out[0];
             gr += ksg * out[1];
             b += ksb * out[2];
@@ -226,6 +239,22 @@ final class Tracer {
     private static double magnitude(double ox, double oy, double oz, double x, double y, double z) {
         double m = Math.max(Math.abs(ox), Math.max(Math.abs(oy), Math.abs(oz)));
         return Math.max(1, Math.max(m, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z)))));
+    }
+
+    /**
+     * x^p, by repeated squaring for the whole exponents 1–128 of the format (a tenth of
+     * Math.pow's cost, within a few ulps of it), by Math.pow for any other.
+     */
+    static double power(double x, double p) {
+        int n = (int) p;
+        if (n != p || n < 1 || n > 128) return Math.pow(x, p);
+        double r = 1, b = x;
+        while (true) {
+            if ((n & 1) != 0) r *= b;
+            n >>= 1;
+            if (n == 0) return r;
+            b *= b;
+        }
     }
 
     private static double clamp(double c) {

@@ -64,7 +64,7 @@ class WatertightnessTest {
         assertThat(g.triangleCount()).isEqualTo(m.triangleCount());
         Intersector isect = new Intersector(g, Intersector.accelerate(g));
         Hit hit = new Hit();
-        double[] p = g.triangleCorners;
+        double[] p = g.worldTriangleCorners();
         // the mesh's centre and size in world space, from its corners
         double mx = 0, my = 0, mz = 0;
         for (int i = 0; i < p.length; i += 3) {
