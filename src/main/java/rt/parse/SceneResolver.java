@@ -1,9 +1,11 @@
 package rt.parse;
 
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import rt.math.Affine;
 import rt.math.Vec3;
 import rt.parse.SceneReader.ModelDefinition;
@@ -43,14 +45,16 @@ final class SceneResolver {
 
     /**
      * Hostile-input bounds: models nest at most this deep (so resolving and expanding them
-     * cannot overflow the stack), and a scene places at most this many surfaces once every
+     * cannot overflow the stack), and a scene places at most this many copies once every
      * instance is expanded (k models that each instance the previous one twice would
-     * otherwise place 2^k copies from a few lines).
+     * otherwise place 2^k copies from a few lines). A copy is what the renderer stores per
+     * placement: a sphere, a plane, or a mesh — a model's triangles under one transform,
+     * however many — so a model of 10⁵ triangles placed 1000 times is 1000 copies, not 10⁸.
      */
     static final int MAX_NESTING = 1000;
-    static final long MAX_PLACED_SURFACES = 1L << 24;
+    static final long MAX_PLACED_COPIES = 1L << 22;
 
-    /** A resolved model: its group, how deep instances nest in it, and how many surfaces it places. */
+    /** A resolved model: its group, how deep instances nest in it, and how many copies it places. */
     private record Built(Group group, int height, long placed) {}
 
     private final Map<ModelDefinition, Built> built = new IdentityHashMap<>();
@@ -86,7 +90,7 @@ final class SceneResolver {
         List<Surface> surfaces = new ArrayList<>(def.surfaces.size());
         for (Surface s : def.surfaces) if (valid(s)) surfaces.add(s);
         List<Instance> instances = new ArrayList<>();
-        long placed = surfaces.size();
+        long placed = copies(surfaces);
         int height = 0;
         for (InstanceRef ref : def.instances) {
             ModelDefinition target = ref.definition() != null ? ref.definition() : models.get(ref.name());
@@ -105,10 +109,10 @@ final class SceneResolver {
                             + "' is singular (it flattens space); instance left out");
                 } else if (model.height() >= MAX_NESTING) {
                     tooDeep(ref, name);
-                } else if (placed + model.placed() > MAX_PLACED_SURFACES) {
+                } else if (placed + model.placed() > MAX_PLACED_COPIES) {
                     diagnostics.error(ref.line(), "io: this instance of '" + name + "' would place " + model.placed()
-                            + " more surfaces, over the limit of " + MAX_PLACED_SURFACES + " in one model or scene;"
-                            + " instance left out");
+                            + " more copies of spheres, planes or meshes, over the limit of " + MAX_PLACED_COPIES
+                            + " in one model or scene; instance left out");
                 } else {
                     instances.add(new Instance(name, model.group(), ref.transform(), ref.line()));
                     placed += model.placed();
@@ -120,6 +124,17 @@ final class SceneResolver {
         Built b = new Built(new Group(surfaces, instances), height, placed);
         built.put(def, b);
         return b;
+    }
+
+    /** Copies placed by these surfaces themselves: one per sphere and plane, one per distinct triangle transform. */
+    private static long copies(List<Surface> surfaces) {
+        long n = 0;
+        Set<Affine> meshes = new HashSet<>();
+        for (Surface s : surfaces) {
+            if (s instanceof Triangle) meshes.add(s.transform());
+            else n++;
+        }
+        return n + meshes.size();
     }
 
     private void tooDeep(InstanceRef ref, String name) {

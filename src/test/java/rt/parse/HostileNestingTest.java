@@ -7,7 +7,7 @@ import rt.parse.Diagnostic.Severity;
 
 /**
  * Model instancing from hostile input: a chain of models far deeper than any real scene must
- * not overflow the stack, and a few lines that double the placed surfaces at every level
+ * not overflow the stack, and a few lines that double the placed copies at every level
  * must not expand to 2^k copies (RTS-SPEC §4 says nothing about limits; these are ours,
  * documented in docs/robustness.md).
  */
@@ -49,7 +49,21 @@ class HostileNestingTest {
         ReadResult r = SceneReader.read(sb.toString());
         assertThat(r.diagnostics()).isNotEmpty().allSatisfy(d -> assertThat(d.text()).contains("over the limit"));
         long placed = r.scene().root().placedSurfaceCount();
-        assertThat(placed).isLessThanOrEqualTo(SceneResolver.MAX_PLACED_SURFACES).isGreaterThan(SceneResolver.MAX_PLACED_SURFACES / 4);
+        assertThat(placed).isLessThanOrEqualTo(SceneResolver.MAX_PLACED_COPIES).isGreaterThan(SceneResolver.MAX_PLACED_COPIES / 4);
+    }
+
+    @Test
+    void aMeshPlacedManyTimesCountsOneCopyPerPlacementNotPerTriangle() {
+        // 2000 triangles placed 40×40 times: 3.2·10⁶ placed triangles but 1600 copies, well inside the limit
+        StringBuilder sb = new StringBuilder("so tile\n");
+        for (int i = 0; i < 2000; i++) sb.append("vv ").append(i).append(" 0 0 0 0 0\nvv ").append(i).append(" 1 0 0 0 0\nvv ")
+                .append(i + 1).append(" 0 0 0 0 0\nts ").append(3 * i).append(' ').append(3 * i + 1).append(' ')
+                .append(3 * i + 2).append('\n');
+        sb.append("eo h\n");
+        for (int x = 0; x < 40; x++) for (int z = 0; z < 40; z++) sb.append("tx ").append(x).append(" 0 ").append(z).append("\nio tile\nix\n");
+        ReadResult r = SceneReader.read(sb.toString());
+        assertThat(r.diagnostics()).isEmpty();
+        assertThat(r.scene().root().placedSurfaceCount()).isEqualTo(3_200_000L);
     }
 
     private static int height(rt.scene.Group g) {
