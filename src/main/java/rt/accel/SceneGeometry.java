@@ -181,14 +181,7 @@ public final class SceneGeometry {
         double cx = m[o] * v[c] + m[o + 1] * v[c + 1] + m[o + 2] * v[c + 2] + m[o + 3] - ax;
         double cy = m[o + 4] * v[c] + m[o + 5] * v[c + 1] + m[o + 6] * v[c + 2] + m[o + 7] - ay;
         double cz = m[o + 8] * v[c] + m[o + 9] * v[c + 1] + m[o + 10] * v[c + 2] + m[o + 11] - az;
-        double fx = by * cz - bz * cy, fy = bz * cx - bx * cz, fz = bx * cy - by * cx;
-        double flen = Math.sqrt(fx * fx + fy * fy + fz * fz);
-        if (flen != 0) {
-            double inv = 1 / flen;
-            fx *= inv;
-            fy *= inv;
-            fz *= inv;
-        }
+        unit(by * cz - bz * cy, bz * cx - bx * cz, bx * cy - by * cx, out, 0);
         boolean curved = !zero(v, a) && !zero(v, b) && !zero(v, c);
         if (!curved) {
             Arrays.fill(out, 3, 12, 0);
@@ -197,47 +190,44 @@ public final class SceneGeometry {
             worldNormal(v, b, w, o, out, 6);
             worldNormal(v, c, w, o, out, 9);
             double sx = out[3] + out[6] + out[9], sy = out[4] + out[7] + out[10], sz = out[5] + out[8] + out[11];
-            if (fx * sx + fy * sy + fz * sz < 0) {
-                fx = fx * -1;
-                fy = fy * -1;
-                fz = fz * -1;
+            if (out[0] * sx + out[1] * sy + out[2] * sz < 0) {
+                out[0] = -out[0];
+                out[1] = -out[1];
+                out[2] = -out[2];
             }
         }
-        out[0] = fx;
-        out[1] = fy;
-        out[2] = fz;
     }
 
     private static boolean zero(double[] v, int at) { return v[at + 3] == 0 && v[at + 4] == 0 && v[at + 5] == 0; }
 
     /** normalise(Lᵀ · normalise(d)) with L the linear part of world→mesh: the inverse transpose of mesh→world. */
     private static void worldNormal(double[] v, int at, double[] w, int o, double[] out, int to) {
-        double dx = v[at + 3], dy = v[at + 4], dz = v[at + 5];
-        double len = Math.sqrt(dx * dx + dy * dy + dz * dz);
-        if (!(len > 0x1p-500 && len < 0x1p500)) { // squares under- or overflow: scale first, as Vec3.normalized
-            double s = Math.max(Math.abs(dx), Math.max(Math.abs(dy), Math.abs(dz)));
-            dx /= s;
-            dy /= s;
-            dz /= s;
-            len = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        unit(v[at + 3], v[at + 4], v[at + 5], out, to);
+        double dx = out[to], dy = out[to + 1], dz = out[to + 2];
+        unit(w[o] * dx + w[o + 4] * dy + w[o + 8] * dz, w[o + 1] * dx + w[o + 5] * dy + w[o + 9] * dz,
+                w[o + 2] * dx + w[o + 6] * dy + w[o + 10] * dz, out, to);
+    }
+
+    /**
+     * (x, y, z) scaled to unit length into out[at..at+2]; the zero vector stays zero.
+     * Components whose squares under- or overflow (1e-200, 1e200) are first divided by the
+     * largest, as {@link Vec3#normalized} does, so such a direction is still a direction.
+     */
+    private static void unit(double x, double y, double z, double[] out, int at) {
+        double len = Math.sqrt(x * x + y * y + z * z);
+        if (!(len > 0x1p-500 && len < 0x1p500)) {
+            double s = Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z)));
+            if (s > 0 && Double.isFinite(s)) {
+                x /= s;
+                y /= s;
+                z /= s;
+                len = Math.sqrt(x * x + y * y + z * z);
+            }
         }
-        double inv = 1 / len;
-        dx *= inv;
-        dy *= inv;
-        dz *= inv;
-        double nx = w[o] * dx + w[o + 4] * dy + w[o + 8] * dz;
-        double ny = w[o + 1] * dx + w[o + 5] * dy + w[o + 9] * dz;
-        double nz = w[o + 2] * dx + w[o + 6] * dy + w[o + 10] * dz;
-        double nlen = Math.sqrt(nx * nx + ny * ny + nz * nz);
-        if (nlen != 0) {
-            double ni = 1 / nlen;
-            nx *= ni;
-            ny *= ni;
-            nz *= ni;
-        }
-        out[to] = nx;
-        out[to + 1] = ny;
-        out[to + 2] = nz;
+        double inv = len == 0 ? 0 : 1 / len;
+        out[at] = x * inv;
+        out[at + 1] = y * inv;
+        out[at + 2] = z * inv;
     }
 
     /** The material index of triangle {@code tri} of instance {@code inst}. */
