@@ -156,6 +156,9 @@ public final class Renderer {
                 int tile = (int) ((long) k * stride % tiles);
                 int x0 = (tile % tilesX) * TILE, y0 = (tile / tilesX) * TILE;
                 for (int y = y0; y < Math.min(y0 + TILE, height); y++) {
+                    // checked per row too, so an abandoned frame (the preview window) frees its
+                    // core within a row even at high --spp; a cut tile is never counted as done
+                    if (cancelled.getAsBoolean()) return;
                     for (int x = x0; x < Math.min(x0 + TILE, width); x++) rgb[y * width + x] = sampler.pixel(x, y);
                 }
                 tileDone.accept(done.incrementAndGet());
