@@ -59,14 +59,18 @@ public final class Main implements Callable<Integer> {
     @Option(names = "--threads", paramLabel = "N", description = "render threads (default: all cores, ${DEFAULT-VALUE}); the image is the same for any N")
     private int threads = Runtime.getRuntime().availableProcessors();
 
-    @Option(names = "--spp", paramLabel = "N", description = "samples per pixel, stratified over the pixel (default: 1, the reference)")
-    private int samples = 1;
+    @Option(names = "--spp", paramLabel = "N", description = "samples per pixel, stratified over the pixel (default: 1, the reference;"
+            + " with --adaptive the most per pixel, default 64)")
+    private Integer samples; // null: not given
+
+    /** With --adaptive and no --spp, refinement may go up to this many samples per pixel. */
+    static final int DEFAULT_ADAPTIVE_SAMPLES = 64;
 
     @Option(names = "--adaptive", description = "adaptive anti-aliasing: 1 sample per pixel, more only where the image needs them, --spp at most")
     private boolean adaptive;
 
-    @Option(names = "--threshold", paramLabel = "T", description = "with --adaptive: refine while a pixel's contrast or error exceeds T of 255 levels (default: ${DEFAULT-VALUE})")
-    private double threshold = RenderOptions.DEFAULT_THRESHOLD;
+    @Option(names = "--threshold", paramLabel = "T", description = "with --adaptive: refine while a pixel's contrast or error exceeds T of 255 levels (default: 2)")
+    private Double threshold; // null: not given
 
     @Option(names = "--precise", description = "precise mode: renormalised curved-triangle normals, scale-aware shadow rays")
     private boolean precise;
@@ -122,8 +126,17 @@ public final class Main implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         if (threads < 1) return usage("--threads must be at least 1");
-        if (samples < 1) return usage("--spp must be at least 1");
-        if (!(threshold >= 0) || Double.isInfinite(threshold)) return usage("--threshold must be a number at least 0");
+        int spp = samples != null ? samples : adaptive ? DEFAULT_ADAPTIVE_SAMPLES : 1;
+        if (spp < 1) return usage("--spp must be at least 1");
+        if (threshold != null && (!(threshold >= 0) || Double.isInfinite(threshold))) {
+            return usage("--threshold must be a number at least 0");
+        }
+        if (threshold != null && !adaptive) err.println("rt: warning: --threshold has no effect without --adaptive");
+        if (adaptive) {
+            long used = 1; // the adaptive sampler's levels have 4^L samples
+            while (used * 4 <= spp) used *= 4;
+            if (used != spp) err.println("rt: warning: --adaptive refines in powers of 4: at most " + used + " samples per pixel, not " + spp);
+        }
         if (window && output != null) return usage("--window shows the image in a window; it cannot be used with -o");
         if (!window && output == null && Terminal.isTerminal(1)) {
             err.println("rt: standard output is a terminal; not writing PNG bytes there.");
@@ -148,8 +161,8 @@ public final class Main implements Callable<Integer> {
             return ExitCode.INPUT_REJECTED;
         }
 
-        RenderOptions options = new RenderOptions(size.width(), size.height(), samples, precise ? Mode.PRECISE : Mode.REFERENCE, threads,
-                adaptive, threshold);
+        RenderOptions options = new RenderOptions(size.width(), size.height(), spp, precise ? Mode.PRECISE : Mode.REFERENCE, threads,
+                adaptive, threshold == null ? RenderOptions.DEFAULT_THRESHOLD : threshold);
         if (window) return showWindow(read.scene(), options);
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);

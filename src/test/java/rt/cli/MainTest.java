@@ -127,4 +127,22 @@ class MainTest {
         assertThat(run("--version")).isZero();
         assertThat(run("--help")).isZero();
     }
+
+    @Test
+    void optionsThatWouldHaveNoEffectSaySo() throws IOException {
+        Path s = scene("vv 0 0 -5 1 0 0\nss 0\n"), out = tmp.resolve("o.png");
+        assertThat(run("--threshold", "3", "--size", "8x8", "-o", out.toString(), s.toString())).isZero();
+        assertThat(err.toString()).contains("--threshold has no effect without --adaptive");
+        assertThat(run("--adaptive", "--spp", "10", "--size", "8x8", "-o", out.toString(), s.toString())).isZero();
+        assertThat(err.toString()).contains("at most 4 samples per pixel, not 10");
+    }
+
+    @Test
+    void adaptiveWithoutSppStillRefines() throws IOException {
+        Path s = scene("vv 0 0 -5 1 0 0\nss 0\n"), one = tmp.resolve("1.png"), adaptive = tmp.resolve("a.png");
+        assertThat(run("--size", "32x32", "-o", one.toString(), s.toString())).isZero();
+        assertThat(run("--adaptive", "--size", "32x32", "-o", adaptive.toString(), s.toString())).isZero();
+        assertThat(Files.readAllBytes(adaptive)).isNotEqualTo(Files.readAllBytes(one)); // the sphere's edge is smoothed
+        assertThat(err.toString()).isEmpty();
+    }
 }
