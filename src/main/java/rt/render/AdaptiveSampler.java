@@ -168,31 +168,17 @@ final class AdaptiveSampler {
     private boolean runRound(int[] work, int count, boolean first, BooleanSupplier cancelled) {
         AtomicInteger next = new AtomicInteger();
         int workers = Math.max(1, Math.min(threads, (count + CHUNK - 1) / CHUNK));
-        Thread[] started = new Thread[workers];
+        Runnable[] jobs = new Runnable[workers];
         for (int w = 0; w < workers; w++) {
             Renderer.PixelSampler sampler = new Renderer.PixelSampler(camera, width, height, 1, tracers[w]);
-            Runnable job = () -> {
+            jobs[w] = () -> {
                 double[] cell = new double[2];
                 for (int i; (i = next.getAndAdd(CHUNK)) < count && !cancelled.getAsBoolean(); ) {
                     for (int k = i; k < Math.min(count, i + CHUNK); k++) refine(work[k], first, sampler, cell);
                 }
             };
-            if (workers == 1) {
-                job.run();
-            } else {
-                started[w] = new Thread(job, "rt-adaptive-" + w);
-                started[w].start();
-            }
         }
-        for (Thread t : started) {
-            if (t == null) continue;
-            try {
-                t.join();
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                return false;
-            }
-        }
+        if (!Workers.run(jobs, "rt-adaptive-")) return false;
         return !cancelled.getAsBoolean();
     }
 

@@ -84,22 +84,10 @@ public final class Renderer {
         int threads = Math.max(1, Math.min(options.threads(), tiles));
         TileQueue queue = new TileQueue(data, camera, width, height, samples, tilesX, tiles, rgb, cancelled, tileDone);
         Tracer[] tracers = new Tracer[threads];
-        Thread[] workers = new Thread[threads];
+        Runnable[] jobs = new Runnable[threads];
+        for (int w = 0; w < threads; w++) jobs[w] = queue.job(tracers, w);
         data.acceleration(); // built once, before the threads start
-        for (int w = 1; w < threads; w++) {
-            workers[w] = new Thread(queue.job(tracers, w), "rt-render-".concat(String.valueOf(w)));
-            workers[w].start();
-        }
-        queue.job(tracers, 0).run();
-        for (Thread t : workers) {
-            if (t == null) continue;
-            try {
-                t.join();
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                return null;
-            }
-        }
+        if (!Workers.run(jobs, "rt-render-")) return null;
         AtomicInteger done = queue.done;
         if (cancelled.getAsBoolean() && done.get() < tiles) return null;
         RayStats stats = new RayStats(0, 0, 0);
