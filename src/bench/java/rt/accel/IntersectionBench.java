@@ -68,7 +68,7 @@ public class IntersectionBench {
     public void rayBox(Blackhole bh) {
         for (int i = 0; i < RAYS; i++) {
             ray(i);
-            bh.consume(isect.boxHit(box, 0, 0, Double.POSITIVE_INFINITY));
+            bh.consume(isect.boxEntry(box, 0, 0, Double.POSITIVE_INFINITY));
         }
     }
 

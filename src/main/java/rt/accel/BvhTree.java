@@ -4,19 +4,29 @@ import java.util.Arrays;
 
 /**
  * A bounding volume hierarchy over n boxes, built top-down with a binned surface-area
- * heuristic (Wald 2007, "On fast construction of SAH-based bounding volume hierarchies")
- * and stored flat, 32 bytes a node:
+ * heuristic (Wald 2007, "On fast construction of SAH-based bounding volume hierarchies").
+ *
+ * <p>Stored for traversal as {@link #nodes}, 16 ints (64 bytes) per interior node, which
+ * hold both children, so that visiting a node reads one stretch of memory and tests both
+ * child boxes from it (the layout of Aila and Laine 2009, "Understanding the efficiency of
+ * ray traversal on GPUs"):
  *
  * <ul>
- *   <li>{@code box[6n..6n+5]}: node n's bounds (min x y z, max x y z) as floats rounded
- *       outwards, so a box never shrinks below the doubles it bounds;
- *   <li>interior node: its left child is n + 1, {@code link[n]} its right child and
- *       {@code info[n] & 3} the split axis, used to visit the nearer child first;
- *   <li>leaf: {@code link[n]} the first entry in {@code primitives}, {@code info[n] >>> 2}
- *       (> 0) how many.
+ *   <li>ints 0–5 and 6–11: the boxes of child 0 (the left) and child 1 (the right), min x y z
+ *       then max x y z, as the bits of floats rounded outwards, so a box never shrinks below
+ *       the doubles it bounds;
+ *   <li>ints 12, 13: per child, the index of its interior node, or for a leaf its first entry
+ *       in {@link #primitives};
+ *   <li>int 14: the left child's primitive count (0: an interior node) shifted left by 2, and
+ *       the split axis in the low 2 bits, used to visit the child nearer the ray first;
+ *       int 15: the right child's primitive count.
  * </ul>
  *
- * The build keeps, per bin, the bounds of the boxes and of their centroids, so a node's
+ * Interior nodes are numbered in depth-first order, left child first, so a left child
+ * mostly follows its parent in memory. The root's own box is {@link #rootBox}; a root that
+ * is a leaf has no interior node ({@link #rootCount} &gt; 0).
+ *
+ * <p>The build keeps, per bin, the bounds of the boxes and of their centroids, so a node's
  * children get both without another pass; above {@link #PARALLEL_BUILD} boxes the root's
  * two subtrees are built on two threads (into separate arrays joined afterwards, so the
  * tree is the same either way).
@@ -34,21 +44,40 @@ public final class BvhTree {
     /** Ranges above this many boxes choose their split from a sample of about {@link #SAMPLES}. */
     static final int SAMPLED_ABOVE = 1 << 15, SAMPLES = 1 << 13;
 
-    final float[] box;
-    final int[] link;
-    final int[] info;
+    /** Ints per interior node in {@link #nodes}. */
+    static final int NODE = 16;
+
+    final int[] nodes;
     final int[] primitives;
+    final float[] rootBox = new float[6];
+    /** Primitives in the root when it is a leaf, else 0. */
+    final int rootCount;
+    /** Nodes of the binary tree, leaves included. */
     final int nodeCount;
 
-    private BvhTree(float[] box, int[] link, int[] info, int[] primitives, int nodeCount) {
-        this.box = box;
-        this.link = link;
-        this.info = info;
+    private BvhTree(int[] nodes, int interior, int[] primitives, float[] rootBox, int rootCount) {
+        // the builder's estimate of the node count is mostly close: copy only to give back much
+        this.nodes = nodes.length <= NODE * (interior + (interior >> 3) + 16) ? nodes : Arrays.copyOf(nodes, NODE * interior);
         this.primitives = primitives;
-        this.nodeCount = nodeCount;
+        System.arraycopy(rootBox, 0, this.rootBox, 0, 6);
+        this.rootCount = rootCount;
+        // a full binary tree: interior nodes and one more leaf than that
+        this.nodeCount = primitives.length == 0 ? 0 : 2 * interior + 1;
     }
 
     public int nodeCount() { return nodeCount; }
+
+    // The children of interior node n, i = 0 (left) or 1 (right), for tests and tools; the
+    // traversal reads the ints itself.
+
+    /** Primitives in child i of node n if it is a leaf, else 0. */
+    int childCount(int n, int i) { return i == 0 ? nodes[NODE * n + 14] >>> 2 : nodes[NODE * n + 15]; }
+
+    /** Child i's interior node index, or, for a leaf, its first entry in {@link #primitives}. */
+    int childRef(int n, int i) { return nodes[NODE * n + 12 + i]; }
+
+    /** Bound k (min x y z, max x y z) of child i's box. */
+    float childBound(int n, int i, int k) { return Float.intBitsToFloat(nodes[NODE * n + 6 * i + k]); }
 
     /**
      * Builds over boxes 0..n−1, box i at bounds[6i..6i+5] (min x y z, max x y z). The build
@@ -58,7 +87,6 @@ public final class BvhTree {
     static BvhTree build(float[] bounds, int n) {
         int[] order = new int[n];
         for (int i = 0; i < n; i++) order[i] = i;
-        if (n == 0) return new BvhTree(new float[0], new int[0], new int[0], order, 0);
         float[] rootBox = new float[6], rootCentroids = new float[6];
         empty(rootBox, 0);
         empty(rootCentroids, 0);
@@ -67,110 +95,110 @@ public final class BvhTree {
             growCentroid(rootCentroids, 0, bounds, 6 * p);
         }
         Builder b = new Builder(bounds, order, n);
+        if (n == 0) return new BvhTree(b.nodes, 0, order, rootBox, 0);
         if (n < PARALLEL_BUILD) {
-            b.build(0, n, 0, rootBox, rootCentroids);
-            return b.finish(order);
+            int root = b.node(0, n, 0, rootBox, rootCentroids);
+            return new BvhTree(b.nodes, b.count, order, rootBox, root < 0 ? n : 0);
         }
         // split the root here, then build the two subtrees at once
-        int node = b.alloc();
-        System.arraycopy(rootBox, 0, b.box, 0, 6);
-        float[] lb = new float[6], lc = new float[6], rb = new float[6], rc = new float[6];
-        int mid = b.split(0, n, rootBox, rootCentroids, lb, lc, rb, rc);
-        int rootAxis = b.splitAxis;
-        if (mid < 0) {
-            b.leaf(node, 0, n);
-            return b.finish(order);
-        }
+        float[][] c = b.scratch[0];
+        int mid = n <= LEAF_AT_ONCE ? -1 : b.split(0, n, rootBox, rootCentroids, c[0], c[1], c[2], c[3]);
+        if (mid < 0) return new BvhTree(b.nodes, 0, order, rootBox, n);
+        int root = b.alloc(), rootAxis = b.splitAxis;
         Builder right = new Builder(bounds, order, n - mid);
-        Thread worker = new Thread(() -> right.build(mid, n, 1, rb, rc), "rt-bvh-build");
+        Thread worker = new Thread(() -> right.fill(-1, 1, mid, n, 1, c[2], c[3]), "rt-bvh-build");
         worker.start();
-        b.build(0, mid, 1, lb, lc);
+        b.fill(root, 0, 0, mid, 1, c[0], c[1]);
         try {
             worker.join();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new IllegalStateException("interrupted while building the BVH", e);
         }
-        int offset = b.nodes;
-        b.ensure(offset + right.nodes);
-        System.arraycopy(right.box, 0, b.box, 6 * offset, 6 * right.nodes);
-        for (int i = 0; i < right.nodes; i++) {
-            boolean leaf = right.info[i] >>> 2 != 0;
-            b.link[offset + i] = leaf ? right.link[i] : right.link[i] + offset;
-            b.info[offset + i] = right.info[i];
+        // the right builder's slot for the root's right child is its node -1: append its nodes
+        int offset = b.count;
+        b.ensure(offset + right.count);
+        System.arraycopy(right.nodes, 0, b.nodes, NODE * offset, NODE * right.count);
+        for (int i = offset; i < offset + right.count; i++) {
+            int o = NODE * i;
+            if (b.nodes[o + 14] >>> 2 == 0) b.nodes[o + 12] += offset;
+            if (b.nodes[o + 15] == 0) b.nodes[o + 13] += offset;
         }
-        b.nodes += right.nodes;
-        b.link[node] = offset;
-        b.info[node] = rootAxis;
-        return b.finish(order);
+        b.count += right.count;
+        System.arraycopy(right.rootSlot, 0, b.nodes, NODE * root + 6, 6);
+        int rightRef = right.rootSlot[6] < 0 ? mid : right.rootSlot[6] + offset;
+        b.nodes[NODE * root + 13] = rightRef;
+        b.nodes[NODE * root + 15] = right.rootSlot[6] < 0 ? n - mid : 0;
+        b.nodes[NODE * root + 14] |= rootAxis;
+        return new BvhTree(b.nodes, b.count, order, rootBox, 0);
     }
 
     private static final class Builder {
         final float[] bounds;
         final int[] order;
-        float[] box;
-        int[] link, info;
-        int nodes;
+        int[] nodes;
+        int count;
         int splitAxis;
         double bestCost;
+        /** Per depth: the children's box and centroid bounds (left box, left centroids, right box, right centroids). */
+        final float[][][] scratch = new float[MAX_DEPTH + 1][4][6];
+        /** For a builder of a subtree with no parent node here: its root's box bits and interior index (−1: a leaf). */
+        final int[] rootSlot = new int[7];
         // scratch for binning: per bin the box bounds and the centroid bounds
         final float[] binBox = new float[6 * BINS], binCentroids = new float[6 * BINS];
         final int[] binCount = new int[BINS];
-        final float[] rightBox = new float[6 * BINS];
+        final float[] rightBox = new float[6 * BINS], sweepBox = new float[6];
         final int[] rightCount = new int[BINS];
 
         Builder(float[] bounds, int[] order, int n) {
             this.bounds = bounds;
             this.order = order;
-            // grows if needed: with leaves of up to 4 a tree has about 0.6 n nodes
-            int cap = Math.max(16, (int) Math.min(Integer.MAX_VALUE / 6, 2L * n / 3));
-            box = new float[6 * cap];
-            link = new int[cap];
-            info = new int[cap];
-        }
-
-        BvhTree finish(int[] order) {
-            return new BvhTree(box, link, info, order, nodes);
+            // grows if needed: with leaves of up to 4 (3.4 on average) a tree has 0.29–0.32 n interior nodes
+            nodes = new int[NODE * (int) Math.min(Integer.MAX_VALUE / NODE, 16 + 8L * n / 25)];
         }
 
         int alloc() {
-            ensure(nodes + 1);
-            return nodes++;
+            ensure(count + 1);
+            return count++;
         }
 
         void ensure(int need) {
-            if (need <= link.length) return;
-            int cap = Math.max(need, link.length + (link.length >> 1));
-            box = Arrays.copyOf(box, 6 * cap);
-            link = Arrays.copyOf(link, cap);
-            info = Arrays.copyOf(info, cap);
+            if (NODE * (long) need <= nodes.length) return;
+            nodes = Arrays.copyOf(nodes, (int) Math.min(Integer.MAX_VALUE, Math.max(NODE * (long) need, nodes.length * 5L / 4)));
         }
 
-        /** Builds the subtree over order[from, to), with its bounds nb and centroid bounds cb. */
-        void build(int from, int to, int depth, float[] nb, float[] cb) {
-            int node = alloc();
-            System.arraycopy(nb, 0, box, 6 * node, 6);
+        /**
+         * Builds the subtree over order[from, to), with bounds nb and centroid bounds cb: a leaf
+         * (returns −1) or interior nodes from the one it returns on, numbered depth first.
+         */
+        int node(int from, int to, int depth, float[] nb, float[] cb) {
             int n = to - from;
-            if (n <= LEAF_AT_ONCE || depth >= MAX_DEPTH) {
-                leaf(node, from, n);
-                return;
-            }
-            float[] lb = new float[6], lc = new float[6], rb = new float[6], rc = new float[6];
-            int mid = split(from, to, nb, cb, lb, lc, rb, rc);
-            if (mid < 0) {
-                leaf(node, from, n);
-                return;
-            }
-            int ax = splitAxis;
-            build(from, mid, depth + 1, lb, lc);
-            link[node] = nodes;
-            info[node] = ax;
-            build(mid, to, depth + 1, rb, rc);
+            if (n <= LEAF_AT_ONCE || depth >= MAX_DEPTH) return -1;
+            float[][] c = scratch[depth];
+            int mid = split(from, to, nb, cb, c[0], c[1], c[2], c[3]);
+            if (mid < 0) return -1;
+            int me = alloc();
+            int axis = splitAxis;
+            fill(me, 0, from, mid, depth + 1, c[0], c[1]);
+            fill(me, 1, mid, to, depth + 1, c[2], c[3]);
+            nodes[NODE * me + 14] |= axis;
+            return me;
         }
 
-        void leaf(int node, int from, int n) {
-            link[node] = from;
-            info[node] = n << 2;
+        /** Builds child {@code slot} (0 left, 1 right) of interior node {@code parent} (−1: {@link #rootSlot}) over order[from, to). */
+        void fill(int parent, int slot, int from, int to, int depth, float[] nb, float[] cb) {
+            int child = node(from, to, depth, nb, cb);
+            if (parent < 0) {
+                for (int k = 0; k < 6; k++) rootSlot[k] = Float.floatToRawIntBits(nb[k]);
+                rootSlot[6] = child;
+                return;
+            }
+            int o = NODE * parent; // read after the recursion: it may have grown the array
+            for (int k = 0; k < 6; k++) nodes[o + 6 * slot + k] = Float.floatToRawIntBits(nb[k]);
+            nodes[o + 12 + slot] = child < 0 ? from : child;
+            int leafCount = child < 0 ? to - from : 0;
+            if (slot == 0) nodes[o + 14] = leafCount << 2;
+            else nodes[o + 15] = leafCount;
         }
 
         /**
@@ -232,7 +260,7 @@ public final class BvhTree {
             int n = 0;
             for (int k = 0; k < BINS; k++) n += binCount[k];
             // sweep from the right, then from the left, for the cheapest split
-            float[] acc = new float[6];
+            final float[] acc = sweepBox;
             empty(acc, 0);
             int accCount = 0;
             for (int k = BINS - 1; k > 0; k--) {

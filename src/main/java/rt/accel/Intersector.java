@@ -26,7 +26,9 @@ public final class Intersector {
     private final BvhTree top;
     private final BvhTree[] meshBvh;
     private final boolean hasTriangles, hasBoxes;
-    private final int[] stack = new int[4 * BvhTree.MAX_DEPTH + 16];
+    // the traversal stack: deferred children, as node or first primitive, primitive count (0: an interior node) and entry distance
+    private final int[] stackNode = new int[4 * BvhTree.MAX_DEPTH + 16], stackCount = new int[4 * BvhTree.MAX_DEPTH + 16];
+    private final double[] stackEntry = new double[4 * BvhTree.MAX_DEPTH + 16];
 
     // the current ray and its precomputed forms
     private double ox, oy, oz, dx, dy, dz, dd, ix, iy, iz;
@@ -63,7 +65,7 @@ public final class Intersector {
         BvhTree[] meshes = new BvhTree[g.meshes.length];
         for (int i = 0; i < meshes.length; i++) {
             Mesh m = g.meshes[i];
-            if (m.count >= threshold) meshes[i] = BvhTree.build(m.triangleBounds(), m.count);
+            if (m.count >= threshold) meshes[i] = m.tree; // made with the mesh, which is in its leaves' order
         }
         BvhTree top = null;
         int n = g.boundedCount();
@@ -148,29 +150,11 @@ public final class Intersector {
         out = hit;
         if (top == null) {
             for (int i = 0, n = g.boundedCount(); i < n; i++) nearestPrimitive(i, tMin, 0);
-        } else if (top.nodeCount > 0) {
-            int sp = 0, node = 0;
-            final float[] box = top.box;
-            while (true) {
-                if (boxHit(box, 6 * node, tMin, best)) {
-                    int info = top.info[node];
-                    if (info >>> 2 != 0) {
-                        int first = top.link[node];
-                        for (int k = first, end = first + (info >>> 2); k < end; k++) nearestPrimitive(top.primitives[k], tMin, sp);
-                    } else {
-                        int a = info & 3; // visit the child nearer the ray's origin first
-                        if (a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0) {
-                            stack[sp++] = node + 1;
-                            node = top.link[node];
-                        } else {
-                            stack[sp++] = top.link[node];
-                            node = node + 1;
-                        }
-                        continue;
-                    }
-                }
-                if (sp == 0) break;
-                node = stack[--sp];
+        } else if (top.nodeCount > 0 && boxEntry(top.rootBox, 0, tMin, best) <= best) {
+            if (top.rootCount > 0) {
+                nearestInTopLeaf(0, top.rootCount, tMin, 0);
+            } else {
+                nearestInTop(tMin);
             }
         }
         for (int i = 0; i < g.planeCount; i++) {
@@ -185,6 +169,62 @@ public final class Intersector {
         }
         out = null;
         return found;
+    }
+
+    // The nearest searches below visit the leaves in the order of a depth-first walk that
+    // takes the child nearer the ray's origin (by the sign of d on the split axis) first, and
+    // skip a subtree whose box the ray enters beyond the nearest hit so far. Both children's
+    // boxes are tested when their parent is visited; a deferred child keeps its entry
+    // distance on the stack and is skipped when popped if the nearest hit has come closer.
+    // Which hit wins between equal t is decided by that order alone.
+
+    private void nearestInTop(double tMin) {
+        final BvhTree b = top;
+        final int[] n = b.nodes;
+        int sp = 0, node = 0;
+        while (true) {
+            int o = node << 4;
+            int info = n[o + 14];
+            int near = nearSecond(info & 3) ? 1 : 0;
+            double e0 = boxEntry(n, o + 6 * near, tMin, best), e1 = boxEntry(n, o + 6 - 6 * near, tMin, best);
+            int next = -1;
+            if (e0 <= best) {
+                int count = near == 0 ? info >>> 2 : n[o + 15], ref = n[o + 12 + near];
+                if (count > 0) nearestInTopLeaf(ref, count, tMin, sp);
+                else next = ref;
+            }
+            if (e1 <= best) {
+                int count = near == 0 ? n[o + 15] : info >>> 2, ref = n[o + 13 - near];
+                if (next >= 0) {
+                    push(sp++, ref, count, e1);
+                } else if (count > 0) {
+                    nearestInTopLeaf(ref, count, tMin, sp);
+                } else {
+                    next = ref;
+                }
+            }
+            while (next < 0) {
+                if (sp == 0) return;
+                sp--;
+                if (!(stackEntry[sp] <= best)) continue;
+                if (stackCount[sp] > 0) nearestInTopLeaf(stackNode[sp], stackCount[sp], tMin, sp);
+                else next = stackNode[sp];
+            }
+            node = next;
+        }
+    }
+
+    private void nearestInTopLeaf(int first, int count, double tMin, int sp) {
+        for (int k = first, end = first + count; k < end; k++) nearestPrimitive(top.primitives[k], tMin, sp);
+    }
+
+    /** Whether the child nearer the ray's origin across a split on {@code axis} is the second (right) one. */
+    private boolean nearSecond(int axis) { return axis == 0 ? dx < 0 : axis == 1 ? dy < 0 : dz < 0; }
+
+    private void push(int sp, int node, int count, double entry) {
+        stackNode[sp] = node;
+        stackCount[sp] = count;
+        stackEntry[sp] = entry;
     }
 
     private void nearestPrimitive(int p, double tMin, int sp) {
@@ -213,32 +253,50 @@ public final class Intersector {
         BvhTree b = meshBvh[meshIndex];
         if (b == null) {
             for (int i = 0; i < mesh.count; i++) nearestTriangle(mesh, inst, i, tMin);
-        } else {
-            int sp = base, node = 0;
-            final float[] box = b.box;
-            while (true) {
-                if (boxHit(box, 6 * node, tMin, best)) {
-                    int info = b.info[node];
-                    if (info >>> 2 != 0) {
-                        int first = b.link[node];
-                        for (int k = first, end = first + (info >>> 2); k < end; k++) nearestTriangle(mesh, inst, b.primitives[k], tMin);
-                    } else {
-                        int a = info & 3; // visit the child nearer the ray's origin first
-                        if (a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0) {
-                            stack[sp++] = node + 1;
-                            node = b.link[node];
-                        } else {
-                            stack[sp++] = b.link[node];
-                            node = node + 1;
-                        }
-                        continue;
-                    }
-                }
-                if (sp == base) break;
-                node = stack[--sp];
-            }
+        } else if (b.nodeCount > 0 && boxEntry(b.rootBox, 0, tMin, best) <= best) {
+            if (b.rootCount > 0) nearestInMeshLeaf(b, mesh, inst, 0, b.rootCount, tMin);
+            else nearestInMesh(b, mesh, inst, tMin, base);
         }
         if (moved) leaveInstance();
+    }
+
+    private void nearestInMesh(BvhTree b, Mesh mesh, int inst, double tMin, int base) {
+        final int[] n = b.nodes;
+        int sp = base, node = 0;
+        while (true) {
+            int o = node << 4;
+            int info = n[o + 14];
+            int near = nearSecond(info & 3) ? 1 : 0;
+            double e0 = boxEntry(n, o + 6 * near, tMin, best), e1 = boxEntry(n, o + 6 - 6 * near, tMin, best);
+            int next = -1;
+            if (e0 <= best) {
+                int count = near == 0 ? info >>> 2 : n[o + 15], ref = n[o + 12 + near];
+                if (count > 0) nearestInMeshLeaf(b, mesh, inst, ref, count, tMin);
+                else next = ref;
+            }
+            if (e1 <= best) {
+                int count = near == 0 ? n[o + 15] : info >>> 2, ref = n[o + 13 - near];
+                if (next >= 0) {
+                    push(sp++, ref, count, e1);
+                } else if (count > 0) {
+                    nearestInMeshLeaf(b, mesh, inst, ref, count, tMin);
+                } else {
+                    next = ref;
+                }
+            }
+            while (next < 0) {
+                if (sp == base) return;
+                sp--;
+                if (!(stackEntry[sp] <= best)) continue;
+                if (stackCount[sp] > 0) nearestInMeshLeaf(b, mesh, inst, stackNode[sp], stackCount[sp], tMin);
+                else next = stackNode[sp];
+            }
+            node = next;
+        }
+    }
+
+    private void nearestInMeshLeaf(BvhTree b, Mesh mesh, int inst, int first, int count, double tMin) {
+        for (int k = first, end = first + count; k < end; k++) nearestTriangle(mesh, inst, k, tMin);
     }
 
     private void nearestTriangle(Mesh mesh, int inst, int i, double tMin) {
@@ -265,26 +323,38 @@ public final class Intersector {
             for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, 0)) return true;
             return false;
         }
-        if (top.nodeCount == 0) return false;
+        if (top.nodeCount == 0 || !(boxEntry(top.rootBox, 0, tMin, tMax) <= tMax)) return false;
+        if (top.rootCount > 0) return occludedInTopLeaf(0, top.rootCount, tMin, tMax, 0);
+        // any hit will do, so no order: the left child first
+        final int[] n = top.nodes;
         int sp = 0, node = 0;
-        final float[] box = top.box;
         while (true) {
-            if (boxHit(box, 6 * node, tMin, tMax)) {
-                int info = top.info[node];
-                if (info >>> 2 != 0) {
-                    int first = top.link[node];
-                    for (int k = first, end = first + (info >>> 2); k < end; k++) {
-                        if (occludedBy(top.primitives[k], tMin, tMax, sp)) return true;
-                    }
-                } else {
-                    stack[sp++] = top.link[node];
-                    node = node + 1;
-                    continue;
-                }
+            int o = node << 4;
+            int next = -1;
+            if (boxEntry(n, o, tMin, tMax) <= tMax) {
+                int count = n[o + 14] >>> 2, ref = n[o + 12];
+                if (count == 0) next = ref;
+                else if (occludedInTopLeaf(ref, count, tMin, tMax, sp)) return true;
             }
-            if (sp == 0) return false;
-            node = stack[--sp];
+            if (boxEntry(n, o + 6, tMin, tMax) <= tMax) {
+                int count = n[o + 15], ref = n[o + 13];
+                if (next >= 0) push(sp++, ref, count, 0);
+                else if (count == 0) next = ref;
+                else if (occludedInTopLeaf(ref, count, tMin, tMax, sp)) return true;
+            }
+            while (next < 0) {
+                if (sp == 0) return false;
+                sp--;
+                if (stackCount[sp] == 0) next = stackNode[sp];
+                else if (occludedInTopLeaf(stackNode[sp], stackCount[sp], tMin, tMax, sp)) return true;
+            }
+            node = next;
         }
+    }
+
+    private boolean occludedInTopLeaf(int first, int count, double tMin, double tMax, int sp) {
+        for (int k = first, end = first + count; k < end; k++) if (occludedBy(top.primitives[k], tMin, tMax, sp)) return true;
+        return false;
     }
 
     private boolean occludedBy(int p, double tMin, double tMax, int sp) {
@@ -304,29 +374,67 @@ public final class Intersector {
             for (int i = 0; i < mesh.count; i++) if (triangle(mesh, i, tMin, tMax) < tMax) return true;
             return false;
         }
+        if (b.nodeCount == 0 || !(boxEntry(b.rootBox, 0, tMin, tMax) <= tMax)) return false;
+        if (b.rootCount > 0) return occludedInMeshLeaf(b, mesh, 0, b.rootCount, tMin, tMax);
+        final int[] n = b.nodes;
         int sp = base, node = 0;
-        final float[] box = b.box;
         while (true) {
-            if (boxHit(box, 6 * node, tMin, tMax)) {
-                int info = b.info[node];
-                if (info >>> 2 != 0) {
-                    int first = b.link[node];
-                    for (int k = first, end = first + (info >>> 2); k < end; k++) {
-                        if (triangle(mesh, b.primitives[k], tMin, tMax) < tMax) return true;
-                    }
-                } else {
-                    stack[sp++] = b.link[node];
-                    node = node + 1;
-                    continue;
-                }
+            int o = node << 4;
+            int next = -1;
+            if (boxEntry(n, o, tMin, tMax) <= tMax) {
+                int count = n[o + 14] >>> 2, ref = n[o + 12];
+                if (count == 0) next = ref;
+                else if (occludedInMeshLeaf(b, mesh, ref, count, tMin, tMax)) return true;
             }
-            if (sp == base) return false;
-            node = stack[--sp];
+            if (boxEntry(n, o + 6, tMin, tMax) <= tMax) {
+                int count = n[o + 15], ref = n[o + 13];
+                if (next >= 0) push(sp++, ref, count, 0);
+                else if (count == 0) next = ref;
+                else if (occludedInMeshLeaf(b, mesh, ref, count, tMin, tMax)) return true;
+            }
+            while (next < 0) {
+                if (sp == base) return false;
+                sp--;
+                if (stackCount[sp] == 0) next = stackNode[sp];
+                else if (occludedInMeshLeaf(b, mesh, stackNode[sp], stackCount[sp], tMin, tMax)) return true;
+            }
+            node = next;
         }
     }
 
-    boolean boxHit(float[] b, int o, double tMin, double tMax) {
-        // slab test; a NaN from 0·∞ (ray in a slab's plane) fails both comparisons and is ignored
+    private boolean occludedInMeshLeaf(BvhTree b, Mesh mesh, int first, int count, double tMin, double tMax) {
+        for (int k = first, end = first + count; k < end; k++) if (triangle(mesh, k, tMin, tMax) < tMax) return true;
+        return false;
+    }
+
+    /**
+     * Slab test of the box at b[o..o+5] (min x y z, max x y z, as float bits): the distance
+     * at which the ray enters it within (tMin, tMax), or NaN if it misses it. A NaN from
+     * 0·∞ (a ray in a slab's plane) fails both comparisons and is ignored.
+     */
+    double boxEntry(int[] b, int o, double tMin, double tMax) {
+        double t0 = (Float.intBitsToFloat(b[o]) - ox) * ix, t1 = (Float.intBitsToFloat(b[o + 3]) - ox) * ix;
+        if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
+        t1 *= BOX_ROBUST;
+        if (t0 > tMin) tMin = t0;
+        if (t1 < tMax) tMax = t1;
+        t0 = (Float.intBitsToFloat(b[o + 1]) - oy) * iy;
+        t1 = (Float.intBitsToFloat(b[o + 4]) - oy) * iy;
+        if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
+        t1 *= BOX_ROBUST;
+        if (t0 > tMin) tMin = t0;
+        if (t1 < tMax) tMax = t1;
+        t0 = (Float.intBitsToFloat(b[o + 2]) - oz) * iz;
+        t1 = (Float.intBitsToFloat(b[o + 5]) - oz) * iz;
+        if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
+        t1 *= BOX_ROBUST;
+        if (t0 > tMin) tMin = t0;
+        if (t1 < tMax) tMax = t1;
+        return tMin <= tMax ? tMin : Double.NaN;
+    }
+
+    /** {@link #boxEntry(int[], int, double, double)} for a box of plain floats. */
+    double boxEntry(float[] b, int o, double tMin, double tMax) {
         double t0 = (b[o] - ox) * ix, t1 = (b[o + 3] - ox) * ix;
         if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
         t1 *= BOX_ROBUST;
@@ -344,9 +452,8 @@ public final class Intersector {
         t1 *= BOX_ROBUST;
         if (t0 > tMin) tMin = t0;
         if (t1 < tMax) tMax = t1;
-        return tMin <= tMax;
+        return tMin <= tMax ? tMin : Double.NaN;
     }
-
     /**
      * Ray against sphere i, in the space where it is the unit sphere at the origin. With
      * f the origin there and u the unit direction, the roots of s² + 2(f·u)s + (f·f − 1) = 0
@@ -424,9 +531,9 @@ public final class Intersector {
      * Returns t (and sets the barycentrics) or +∞.
      */
     double triangle(Mesh mesh, int i, double tMin, double tMax) {
-        final double[] p = mesh.vertices;
+        final double[] p = mesh.positions;
         final int[] c = mesh.corners;
-        int a = 6 * c[3 * i], b = 6 * c[3 * i + 1], e = 6 * c[3 * i + 2];
+        int a = c[3 * i], b = c[3 * i + 1], e = c[3 * i + 2];
         double ax = p[a + kx] - okx, ay = p[a + ky] - oky, az = p[a + kz] - okz;
         double bx = p[b + kx] - okx, by = p[b + ky] - oky, bz = p[b + kz] - okz;
         double cx = p[e + kx] - okx, cy = p[e + ky] - oky, cz = p[e + kz] - okz;

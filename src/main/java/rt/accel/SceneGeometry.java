@@ -2,7 +2,6 @@ package rt.accel;
 
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.HashMap;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
@@ -15,7 +14,7 @@ import rt.scene.Plane;
 import rt.scene.Scene;
 import rt.scene.Sphere;
 import rt.scene.Surface;
-import rt.scene.Triangle;
+import rt.scene.Triangles;
 import rt.scene.Vertices;
 
 /**
@@ -27,12 +26,15 @@ import rt.scene.Vertices;
  *       exact ellipsoid.
  *   <li>Planes, one per placed copy: a world point and the unit world normal (6).
  *   <li>Triangles are shared, not copied: the triangles of one model (one {@link Group})
- *       that share one CMT S form a {@link Mesh} in the space of their raw vertex
- *       coordinates, stored once however often the model is placed. Each placement is an
+ *       that share one CMT S (one {@link Triangles}) form a {@link Mesh} in the space of their
+ *       raw vertex coordinates, on the scene model's own arrays, stored once however often
+ *       the model is placed. Each placement is an
  *       <em>instance</em>: the mesh and its transform to world space (the instancing CMTs
  *       times S) with the inverse, into which rays are taken. A model placed 1000 times
  *       costs one mesh and 1000 transforms.
- *   <li>Materials: k_a, k_d, k_s (3 each) and p, 10 doubles per material.
+ *   <li>Materials: k_a, k_d, k_s (3 each) and p, 10 doubles per material: first the scene's
+ *       triangle materials in their order (so a mesh uses the scene's material indices
+ *       as they are), then those of spheres and planes.
  * </ul>
  *
  * Models that are hidden and never instanced are never visited. The arrays are public or
@@ -63,8 +65,11 @@ public final class SceneGeometry {
     final double[] instanceToWorld, worldToInstance;
     final boolean[] instanceIdentity;
     private final long triangleCount;
+    /** Time this took to make, the meshes' BVHs included. */
+    final long buildNanos;
 
-    private SceneGeometry(Builder b) {
+    private SceneGeometry(Builder b, long nanos) {
+        buildNanos = nanos;
         sphereToUnit = Arrays.copyOf(b.sph, b.nSph * 12);
         sphereBall = new double[4 * b.nSph];
         for (int i = 0; i < b.nSph; i++) ball(i);
@@ -85,10 +90,15 @@ public final class SceneGeometry {
         triangleCount = t;
     }
 
-    public static SceneGeometry of(Scene scene) {
-        Builder b = new Builder(scene.vertices());
+    public static SceneGeometry of(Scene scene) { return of(scene, Intersector.BVH_THRESHOLD); }
+
+    /** With a BVH for every mesh of at least {@code treeAt} triangles (tests and benchmarks choose). */
+    public static SceneGeometry of(Scene scene, int treeAt) {
+        long start = System.nanoTime();
+        Builder b = new Builder(scene.vertices(), treeAt);
+        for (Material m : scene.materials()) b.appendMaterial(m);
         b.add(scene.root(), Affine.IDENTITY);
-        return new SceneGeometry(b);
+        return new SceneGeometry(b, System.nanoTime() - start);
     }
 
     /** Fills sphereBall for sphere i: round when the world→unit linear part L has L·Lᵀ = s²·I (to 1e-12). */
@@ -122,6 +132,8 @@ public final class SceneGeometry {
         return n;
     }
     public int planeCount() { return planeCount; }
+    /** Time making this took, its meshes' BVHs included. */
+    public long meshBuildNanos() { return buildNanos; }
     public int meshCount() { return meshes.length; }
     public int instanceCount() { return instanceCount; }
     /** Top-level primitives an acceleration structure can bound: spheres, then mesh instances. */
@@ -168,9 +180,9 @@ public final class SceneGeometry {
      */
     public void triangleNormals(int inst, int tri, double[] out) {
         Mesh mesh = meshes[instanceMesh[inst]];
-        double[] v = mesh.vertices, m = instanceToWorld, w = worldToInstance;
+        double[] v = mesh.positions, m = instanceToWorld, w = worldToInstance;
         int o = 12 * inst;
-        int a = 6 * mesh.corners[3 * tri], b = 6 * mesh.corners[3 * tri + 1], c = 6 * mesh.corners[3 * tri + 2];
+        int a = mesh.corners[3 * tri], b = mesh.corners[3 * tri + 1], c = mesh.corners[3 * tri + 2];
         // world corners, as Affine.applyToPoint computes them
         double ax = m[o] * v[a] + m[o + 1] * v[a + 1] + m[o + 2] * v[a + 2] + m[o + 3];
         double ay = m[o + 4] * v[a] + m[o + 5] * v[a + 1] + m[o + 6] * v[a + 2] + m[o + 7];
@@ -182,13 +194,15 @@ public final class SceneGeometry {
         double cy = m[o + 4] * v[c] + m[o + 5] * v[c + 1] + m[o + 6] * v[c + 2] + m[o + 7] - ay;
         double cz = m[o + 8] * v[c] + m[o + 9] * v[c + 1] + m[o + 10] * v[c + 2] + m[o + 11] - az;
         unit(by * cz - bz * cy, bz * cx - bx * cz, bx * cy - by * cx, out, 0);
-        boolean curved = !zero(v, a) && !zero(v, b) && !zero(v, c);
+        Vertices sv = mesh.vertices;
+        int na = mesh.sceneVertex[a / 3], nb = mesh.sceneVertex[b / 3], nc = mesh.sceneVertex[c / 3];
+        boolean curved = !zero(sv, na) && !zero(sv, nb) && !zero(sv, nc);
         if (!curved) {
             Arrays.fill(out, 3, 12, 0);
         } else {
-            worldNormal(v, a, w, o, out, 3);
-            worldNormal(v, b, w, o, out, 6);
-            worldNormal(v, c, w, o, out, 9);
+            worldNormal(sv, na, w, o, out, 3);
+            worldNormal(sv, nb, w, o, out, 6);
+            worldNormal(sv, nc, w, o, out, 9);
             double sx = out[3] + out[6] + out[9], sy = out[4] + out[7] + out[10], sz = out[5] + out[8] + out[11];
             if (out[0] * sx + out[1] * sy + out[2] * sz < 0) {
                 out[0] = -out[0];
@@ -198,11 +212,13 @@ public final class SceneGeometry {
         }
     }
 
-    private static boolean zero(double[] v, int at) { return v[at + 3] == 0 && v[at + 4] == 0 && v[at + 5] == 0; }
+    private static boolean zero(Vertices v, int i) {
+        return v.component(i, 3) == 0 && v.component(i, 4) == 0 && v.component(i, 5) == 0;
+    }
 
-    /** normalise(Lᵀ · normalise(d)) with L the linear part of world→mesh: the inverse transpose of mesh→world. */
-    private static void worldNormal(double[] v, int at, double[] w, int o, double[] out, int to) {
-        unit(v[at + 3], v[at + 4], v[at + 5], out, to);
+    /** normalise(Lᵀ · normalise(d_i)) with L the linear part of world→mesh: the inverse transpose of mesh→world. */
+    private static void worldNormal(Vertices v, int i, double[] w, int o, double[] out, int to) {
+        unit(v.component(i, 3), v.component(i, 4), v.component(i, 5), out, to);
         double dx = out[to], dy = out[to + 1], dz = out[to + 2];
         unit(w[o] * dx + w[o + 4] * dy + w[o + 8] * dz, w[o + 1] * dx + w[o + 5] * dy + w[o + 9] * dz,
                 w[o + 2] * dx + w[o + 6] * dy + w[o + 10] * dz, out, to);
@@ -231,11 +247,20 @@ public final class SceneGeometry {
     }
 
     /** The material index of triangle {@code tri} of instance {@code inst}. */
-    public int triangleMaterial(int inst, int tri) { return meshes[instanceMesh[inst]].material[tri]; }
+    public int triangleMaterial(int inst, int tri) {
+        Mesh mesh = meshes[instanceMesh[inst]];
+        return mesh.source.material(mesh.original(tri));
+    }
+
+    /** The input line of triangle {@code tri} of instance {@code inst} (a hit's {@link Hit#index}). */
+    public int triangleLine(int inst, int tri) {
+        Mesh mesh = meshes[instanceMesh[inst]];
+        return mesh.source.line(mesh.original(tri));
+    }
 
     /**
-     * The world corners of every placed triangle, 9 doubles each, instance by instance: a
-     * fresh array for tests and tools (the renderer never makes one).
+     * The world corners of every placed triangle, 9 doubles each, instance by instance and
+     * in input order within each: a fresh array for tests and tools (the renderer never makes one).
      */
     public double[] worldTriangleCorners() {
         double[] out = new double[9 * triangleCount()];
@@ -245,8 +270,7 @@ public final class SceneGeometry {
             Affine m = Affine.of(Arrays.copyOfRange(instanceToWorld, 12 * inst, 12 * inst + 12));
             for (int t = 0; t < mesh.count; t++) {
                 for (int c = 0; c < 3; c++) {
-                    int v = 6 * mesh.corners[3 * t + c];
-                    Vec3 p = m.applyToPoint(new Vec3(mesh.vertices[v], mesh.vertices[v + 1], mesh.vertices[v + 2]));
+                    Vec3 p = m.applyToPoint(mesh.vertices.position(mesh.source.corner(t, c)));
                     out[k++] = p.x();
                     out[k++] = p.y();
                     out[k++] = p.z();
@@ -258,43 +282,82 @@ public final class SceneGeometry {
 
     private static double sq(double v) { return v * v; }
 
-    /** Triangles of one model under one CMT, on the shared vertex array. */
+    /**
+     * Triangles of one model under one CMT, ready for the intersection tests: the corner
+     * positions copied into one array of their own, numbered in the order the triangles use
+     * them, and the triangles in the order of their BVH's leaves (a leaf is a run of them), so
+     * that a ray crossing a leaf reads memory that lies together. Materials, lines and corner
+     * normals stay in the scene model, reached through {@link #original} and
+     * {@link #sceneVertex}, as they are needed only where a ray hits.
+     */
     static final class Mesh {
-        final double[] vertices; // x y z dx dy dz per vertex, the scene's shared array
-        final int[] corners; // 3 vertex indices per triangle
-        final int[] material;
+        /** x y z per mesh vertex. */
+        final double[] positions;
+        /** Per triangle, the offsets of its three corners in {@link #positions} (3 × mesh vertex). */
+        final int[] corners;
+        /** Per mesh vertex, its index in {@link #vertices} (whose direction is its normal). */
+        final int[] sceneVertex;
+        final Vertices vertices;
+        final Triangles source;
+        /** The BVH over the triangles in this order, or null (then they keep the input order). */
+        final BvhTree tree;
         final int count;
         final double[] box = new double[6]; // in the mesh's own space
 
-        Mesh(double[] vertices, int[] corners, int[] material, int count) {
-            this.vertices = vertices;
-            this.corners = corners;
-            this.material = material;
-            this.count = count;
+        /**
+         * With {@code count >= treeAt} the triangles get a tree. {@code scratch} maps scene
+         * vertices to mesh vertices: all −1 on entry and on return.
+         */
+        Mesh(Vertices v, Triangles t, int treeAt, int[] scratch) {
+            this.vertices = v;
+            this.source = t;
+            this.count = t.count();
+            if (count >= treeAt) {
+                float[] bounds = new float[6 * count];
+                for (int i = 0; i < count; i++) {
+                    int a = t.corner(i, 0), b = t.corner(i, 1), c = t.corner(i, 2);
+                    for (int k = 0; k < 3; k++) {
+                        double x = v.component(a, k), y = v.component(b, k), z = v.component(c, k);
+                        BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
+                    }
+                }
+                tree = BvhTree.build(bounds, count);
+            } else {
+                tree = null;
+            }
+            // renumber the vertices in the order the (reordered) triangles first use them
+            corners = new int[3 * count];
+            int[] used = new int[Math.min(3 * count, v.count())];
+            int m = 0;
+            for (int i = 0; i < count; i++) {
+                int src = original(i);
+                for (int k = 0; k < 3; k++) {
+                    int sv = t.corner(src, k);
+                    if (scratch[sv] < 0) {
+                        scratch[sv] = m;
+                        used[m++] = sv;
+                    }
+                    corners[3 * i + k] = 3 * scratch[sv];
+                }
+            }
+            sceneVertex = m == used.length ? used : Arrays.copyOf(used, m);
+            positions = new double[3 * m];
             Arrays.fill(box, 0, 3, Double.POSITIVE_INFINITY);
             Arrays.fill(box, 3, 6, Double.NEGATIVE_INFINITY);
-            for (int i = 0; i < 3 * count; i++) {
-                int v = 6 * corners[i];
+            for (int j = 0; j < m; j++) {
+                int sv = sceneVertex[j];
+                scratch[sv] = -1;
                 for (int k = 0; k < 3; k++) {
-                    box[k] = Math.min(box[k], vertices[v + k]);
-                    box[3 + k] = Math.max(box[3 + k], vertices[v + k]);
+                    double x = v.component(sv, k);
+                    positions[3 * j + k] = x;
+                    box[k] = Math.min(box[k], x);
+                    box[3 + k] = Math.max(box[3 + k], x);
                 }
             }
         }
 
-        /** The float bounds of every triangle, 6 per triangle, for the BVH build. */
-        float[] triangleBounds() {
-            float[] out = new float[6 * count];
-            final double[] v = vertices;
-            for (int t = 0; t < count; t++) {
-                int a = 6 * corners[3 * t], b = 6 * corners[3 * t + 1], c = 6 * corners[3 * t + 2];
-                for (int k = 0; k < 3; k++) {
-                    double x = v[a + k], y = v[b + k], z = v[c + k];
-                    BvhTree.putBounds(out, 6 * t + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
-                }
-            }
-            return out;
-        }
+        /** The index in {@link #source} of triangle i. */
+        int original(int i) { return tree == null ? i : tree.primitives[i]; }
     }
 
     private static final class Builder {
@@ -306,18 +369,24 @@ public final class SceneGeometry {
         final List<Mesh> meshList = new ArrayList<>();
         /** Per model: its meshes, one per distinct surface CMT, built when the model is first placed. */
         final Map<Group, Map<Affine, Integer>> meshesOf = new IdentityHashMap<>();
+        /** Meshes of at least this many triangles get a BVH. */
+        final int treeAt;
+        /** Scene vertex → mesh vertex while a mesh is made (see {@link Mesh}). */
+        int[] vertexScratch;
         int[] instMesh = new int[4];
         double[] instToWorld = new double[48], worldToInst = new double[48];
         boolean[] instIdentity = new boolean[4];
         int nInst;
 
-        Builder(Vertices v) { this.v = v; }
+        Builder(Vertices v, int treeAt) {
+            this.v = v;
+            this.treeAt = treeAt;
+        }
 
         void add(Group g, Affine parent) {
             boolean top = parent.isIdentity();
             Affine lastS = null, lastWorld = null;
             for (Surface s : g.surfaces()) {
-                if (s instanceof Triangle) continue;
                 // consecutive surfaces mostly share one CMT object: compose it once
                 if (s.transform() != lastS) {
                     lastS = s.transform();
@@ -333,52 +402,18 @@ public final class SceneGeometry {
             for (Instance i : g.instances()) add(i.model(), top ? i.transform() : parent.times(i.transform()));
         }
 
-        /** The meshes of model g, keyed by their CMT in the order first met. */
+        /** The meshes of model g, one per {@link Triangles} (per CMT), built when g is first placed. */
         Map<Affine, Integer> meshes(Group g) {
             Map<Affine, Integer> known = meshesOf.get(g);
             if (known != null) return known;
-            // pass 1: triangles per distinct CMT; pass 2: fill each mesh (slot = {count, mesh, filled})
-            Map<Affine, int[]> slots = new HashMap<>();
-            List<Affine> order = new ArrayList<>();
-            Affine last = null;
-            int[] slot = null;
-            for (Surface s : g.surfaces()) {
-                if (!(s instanceof Triangle)) continue;
-                if (s.transform() != last) {
-                    last = s.transform();
-                    slot = slots.get(last);
-                    if (slot == null) {
-                        slot = new int[3];
-                        slots.put(last, slot);
-                        order.add(last);
-                    }
-                }
-                slot[0]++;
-            }
-            int[][] corners = new int[order.size()][], material = new int[order.size()][];
-            for (int k = 0; k < order.size(); k++) {
-                int[] sl = slots.get(order.get(k));
-                sl[1] = k;
-                corners[k] = new int[3 * sl[0]];
-                material[k] = new int[sl[0]];
-            }
-            last = null;
-            for (Surface s : g.surfaces()) {
-                if (!(s instanceof Triangle t)) continue;
-                if (t.transform() != last) {
-                    last = t.transform();
-                    slot = slots.get(last);
-                }
-                int k = slot[1], i = slot[2]++;
-                corners[k][3 * i] = t.a();
-                corners[k][3 * i + 1] = t.b();
-                corners[k][3 * i + 2] = t.c();
-                material[k][i] = material(t.material());
-            }
             Map<Affine, Integer> result = new java.util.LinkedHashMap<>();
-            for (int k = 0; k < order.size(); k++) {
-                result.put(order.get(k), meshList.size());
-                meshList.add(new Mesh(v.sharedArray(), corners[k], material[k], corners[k].length / 3));
+            for (Triangles t : g.triangles()) {
+                result.put(t.transform(), meshList.size());
+                if (vertexScratch == null) {
+                    vertexScratch = new int[v.count()];
+                    Arrays.fill(vertexScratch, -1);
+                }
+                meshList.add(new Mesh(v, t, treeAt, vertexScratch));
             }
             meshesOf.put(g, result);
             return result;
@@ -402,14 +437,18 @@ public final class SceneGeometry {
 
         int material(Material m) {
             Integer known = materialIndex.get(m);
-            if (known != null) return known;
+            return known != null ? known : appendMaterial(m);
+        }
+
+        /** Adds m as the next material, whether or not it is already there (the scene's materials keep their indices). */
+        int appendMaterial(Material m) {
             if (mat.length < (nMat + 1) * MATERIAL_STRIDE) mat = Arrays.copyOf(mat, mat.length * 2);
             int o = nMat * MATERIAL_STRIDE;
             put(mat, o, m.ambient());
             put(mat, o + 3, m.diffuse());
             put(mat, o + 6, m.specular());
             mat[o + 9] = m.exponent();
-            materialIndex.put(m, nMat);
+            materialIndex.putIfAbsent(m, nMat);
             return nMat++;
         }
 

@@ -7,20 +7,22 @@ import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Deque;
 import java.util.HashMap;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import rt.math.Affine;
 import rt.math.Vec3;
+import rt.scene.DoubleChunks;
+import rt.scene.IntChunks;
+import rt.scene.IntRuns;
 import rt.scene.Material;
 import rt.scene.Plane;
 import rt.scene.Scene;
 import rt.scene.Settings;
 import rt.scene.Sphere;
 import rt.scene.Surface;
-import rt.scene.Triangle;
 import rt.scene.Vertices;
 
 /**
@@ -33,12 +35,16 @@ public final class SceneReader {
     private LineTokenizer in;
 
     // vertices, six doubles each
-    private double[] vertexData = new double[6 * 64];
+    private final DoubleChunks vertexData = new DoubleChunks();
+    private final double[] vertexFields = new double[6];
     private int vertexCount;
     /** Added to every vertex index written in the input after an {@code rv} line: n − i. */
     private long indexShift;
 
     private Material material = Material.DEFAULT;
+    /** The materials triangles use, in order first used: {@link #material} is at {@link #materialIndex}, or −1 if not yet there. */
+    private final List<Material> triangleMaterials = new ArrayList<>();
+    private int materialIndex = -1;
     private Settings settings = Settings.DEFAULT;
     private Affine cmt = Affine.IDENTITY;
     /** The CMT before each still-active tx/rx/hx, most recent first: {@code ux} pops it. */
@@ -84,8 +90,8 @@ public final class SceneReader {
                     + " it is closed there, visible");
             closeModel(false);
         }
-        Scene scene = new SceneResolver(diagnostics, new Vertices(vertexData, vertexCount), topLevel, allModels,
-                models, lights, cameras, settings).resolve();
+        Scene scene = new SceneResolver(diagnostics, new Vertices(vertexData, vertexCount), triangleMaterials,
+                topLevel, allModels, models, lights, cameras, settings).resolve();
         return new ReadResult(scene, diagnostics.sorted(), lastLine);
     }
 
@@ -149,15 +155,20 @@ public final class SceneReader {
     /** Fields 1..count as numbers, or null (with a warning) if one is not a finite number. */
     private double[] numbers(int line, String type, int count) {
         double[] v = new double[count];
+        return numbers(line, type, v, count) ? v : null;
+    }
+
+    /** Fields 1..count as numbers into v[0..count), or false (with a warning) if one is not a finite number. */
+    private boolean numbers(int line, String type, double[] v, int count) {
         for (int f = 1; f <= count; f++) {
             v[f - 1] = in.number(f);
             if (Double.isNaN(v[f - 1])) {
                 diagnostics.warning(line, type + ": field " + f + " " + in.quoted(f)
                         + " is not a finite decimal number; line ignored");
-                return null;
+                return false;
             }
         }
-        return v;
+        return true;
     }
 
     /**
@@ -197,10 +208,8 @@ public final class SceneReader {
 
     private void vertex(int line) {
         if (!arity(line, "vv", 6, "x y z dx dy dz")) return;
-        double[] v = numbers(line, "vv", 6);
-        if (v == null) return; // ignored: later vertices keep their input order
-        if (vertexData.length < 6 * (vertexCount + 1)) vertexData = Arrays.copyOf(vertexData, vertexData.length * 2);
-        System.arraycopy(v, 0, vertexData, 6 * vertexCount, 6);
+        if (!numbers(line, "vv", vertexFields, 6)) return; // ignored: later vertices keep their input order
+        for (int k = 0; k < 6; k++) vertexData.add(vertexFields[k]);
         vertexCount++;
     }
 
@@ -214,7 +223,12 @@ public final class SceneReader {
         double[] v = numbers(line, type, 3);
         if (v == null) return;
         Vec3 c = colour(line, type, v);
-        material = which == 0 ? material.withAmbient(c) : material.withDiffuse(c);
+        setMaterial(which == 0 ? material.withAmbient(c) : material.withDiffuse(c));
+    }
+
+    private void setMaterial(Material m) {
+        material = m;
+        materialIndex = -1;
     }
 
     private void specular(int line) {
@@ -227,7 +241,7 @@ public final class SceneReader {
             diagnostics.warning(line, "sm: exponent " + fmt(p) + " is outside [1, 128]; clamped to " + fmt(c));
             p = c;
         }
-        material = material.withSpecular(colour(line, "sm", v), p);
+        setMaterial(material.withSpecular(colour(line, "sm", v), p));
     }
 
     // ---- surfaces -------------------------------------------------------------------------
@@ -244,7 +258,11 @@ public final class SceneReader {
         if (j < 0) return;
         long k = vertexIndex(line, "ts", 3);
         if (k < 0) return;
-        addSurface(new Triangle(clampIndex(i), clampIndex(j), clampIndex(k), cmt, material, line));
+        if (materialIndex < 0) {
+            materialIndex = triangleMaterials.size();
+            triangleMaterials.add(material);
+        }
+        (open != null ? open : topLevel).triangles(cmt).add(clampIndex(i), clampIndex(j), clampIndex(k), materialIndex, line);
     }
 
     private void sphere(int line) {
@@ -439,12 +457,40 @@ public final class SceneReader {
         final String name;
         final int line;
         boolean hidden;
+        /** Spheres and planes. */
         final List<Surface> surfaces = new ArrayList<>();
+        /** Triangles by CMT (equal transforms share one), in the order first met. */
+        final Map<Affine, TriangleLines> triangles = new LinkedHashMap<>();
+        private TriangleLines lastTriangles; // consecutive triangles mostly share one CMT object
         final List<SceneResolver.InstanceRef> instances = new ArrayList<>();
 
         ModelDefinition(String name, int line) {
             this.name = name;
             this.line = line;
+        }
+
+        TriangleLines triangles(Affine cmt) {
+            if (lastTriangles != null && lastTriangles.transform == cmt) return lastTriangles;
+            TriangleLines t = triangles.get(cmt);
+            if (t == null) triangles.put(cmt, t = new TriangleLines(cmt));
+            return lastTriangles = t;
+        }
+    }
+
+    /** The {@code ts} lines of one model under one CMT, as read: raw vertex indices, not yet checked. */
+    static final class TriangleLines {
+        final Affine transform;
+        final IntChunks corners = new IntChunks();
+        final IntRuns materials = new IntRuns(0), lines = new IntRuns(1);
+
+        TriangleLines(Affine transform) { this.transform = transform; }
+
+        void add(int a, int b, int c, int material, int line) {
+            corners.add(a);
+            corners.add(b);
+            corners.add(c);
+            materials.add(material);
+            lines.add(line);
         }
     }
 }

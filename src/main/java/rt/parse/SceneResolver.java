@@ -1,24 +1,26 @@
 package rt.parse;
 
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import rt.math.Affine;
 import rt.math.Vec3;
 import rt.parse.SceneReader.ModelDefinition;
+import rt.parse.SceneReader.TriangleLines;
+import rt.scene.IntChunks;
+import rt.scene.IntRuns;
 import rt.scene.Camera;
 import rt.scene.Group;
 import rt.scene.Instance;
 import rt.scene.Light;
+import rt.scene.Material;
 import rt.scene.Plane;
 import rt.scene.Scene;
 import rt.scene.Settings;
 import rt.scene.Sphere;
 import rt.scene.Surface;
-import rt.scene.Triangle;
+import rt.scene.Triangles;
 import rt.scene.Vertices;
 
 /**
@@ -36,6 +38,7 @@ final class SceneResolver {
 
     private final Diagnostics diagnostics;
     private final Vertices vertices;
+    private final List<Material> materials;
     private final ModelDefinition topLevel;
     private final List<ModelDefinition> allModels;
     private final Map<String, ModelDefinition> models;
@@ -60,10 +63,12 @@ final class SceneResolver {
     private final Map<ModelDefinition, Built> built = new IdentityHashMap<>();
     private final Map<ModelDefinition, Boolean> building = new IdentityHashMap<>();
 
-    SceneResolver(Diagnostics diagnostics, Vertices vertices, ModelDefinition topLevel, List<ModelDefinition> allModels,
-            Map<String, ModelDefinition> models, List<LightRef> lights, List<CameraRef> cameras, Settings settings) {
+    SceneResolver(Diagnostics diagnostics, Vertices vertices, List<Material> materials, ModelDefinition topLevel,
+            List<ModelDefinition> allModels, Map<String, ModelDefinition> models, List<LightRef> lights,
+            List<CameraRef> cameras, Settings settings) {
         this.diagnostics = diagnostics;
         this.vertices = vertices;
+        this.materials = materials;
         this.topLevel = topLevel;
         this.allModels = allModels;
         this.models = models;
@@ -76,7 +81,7 @@ final class SceneResolver {
         Group root = group(topLevel);
         // Models never placed still get their lines checked, so every bad line is reported.
         for (ModelDefinition m : allModels) group(m);
-        return new Scene(vertices, root, lights(), camera(), settings);
+        return new Scene(vertices, materials, root, lights(), camera(), settings);
     }
 
     private Group group(ModelDefinition def) {
@@ -89,8 +94,15 @@ final class SceneResolver {
         building.put(def, true);
         List<Surface> surfaces = new ArrayList<>(def.surfaces.size());
         for (Surface s : def.surfaces) if (valid(s)) surfaces.add(s);
+        List<Triangles> triangles = new ArrayList<>(def.triangles.size());
+        for (TriangleLines t : def.triangles.values()) {
+            Triangles valid = valid(t);
+            if (valid != null) triangles.add(valid);
+        }
+        def.triangles.clear(); // the raw lines are no longer needed
         List<Instance> instances = new ArrayList<>();
-        long placed = copies(surfaces);
+        // copies placed by the group itself: one per sphere and plane, one per mesh (a CMT's triangles)
+        long placed = surfaces.size() + triangles.size();
         int height = 0;
         for (InstanceRef ref : def.instances) {
             ModelDefinition target = ref.definition() != null ? ref.definition() : models.get(ref.name());
@@ -121,20 +133,9 @@ final class SceneResolver {
             }
         }
         building.remove(def);
-        Built b = new Built(new Group(surfaces, instances), height, placed);
+        Built b = new Built(new Group(surfaces, triangles, instances), height, placed);
         built.put(def, b);
         return b;
-    }
-
-    /** Copies placed by these surfaces themselves: one per sphere and plane, one per distinct triangle transform. */
-    private static long copies(List<Surface> surfaces) {
-        long n = 0;
-        Set<Affine> meshes = new HashSet<>();
-        for (Surface s : surfaces) {
-            if (s instanceof Triangle) meshes.add(s.transform());
-            else n++;
-        }
-        return n + meshes.size();
     }
 
     private void tooDeep(InstanceRef ref, String name) {
@@ -163,22 +164,73 @@ final class SceneResolver {
                 diagnostics.warning(pl.line(), "ps: plane normal is zero (vertex " + pl.vertex() + "); left out");
                 return false;
             }
-        } else if (s instanceof Triangle t) {
-            boolean ok = indexOk(t.a(), t.line(), "ts");
-            ok &= indexOk(t.b(), t.line(), "ts");
-            ok &= indexOk(t.c(), t.line(), "ts");
-            if (!ok) return false;
-            Vec3 a = vertices.position(t.a());
-            Vec3 n = vertices.position(t.b()).minus(a).cross(vertices.position(t.c()).minus(a));
-            if (n.isZero()) {
-                diagnostics.warning(t.line(), "ts: triangle " + t.a() + " " + t.b() + " " + t.c()
-                        + " has zero area; left out");
-                return false;
-            }
         }
         if (s.transform().isSingular()) {
-            diagnostics.warning(s.line(), "the transform current at this line is singular (it flattens space);"
-                    + " surface left out");
+            singular(s.line());
+            return false;
+        }
+        return true;
+    }
+
+    private void singular(int line) {
+        diagnostics.warning(line, "the transform current at this line is singular (it flattens space); surface left out");
+    }
+
+    /**
+     * The triangles of {@code t} that can be rendered, in input order, each left-out one
+     * reported at its line: a corner that does not exist, zero area, a singular CMT. Null if
+     * none is left. The raw sequences are compacted in place and handed on, not copied.
+     */
+    private Triangles valid(TriangleLines t) {
+        IntChunks corners = t.corners;
+        boolean singular = t.transform.isSingular();
+        Vertices v = vertices;
+        int n = t.lines.size(), kept = 0;
+        IntRuns materials = null, lines = null; // made once a triangle is left out
+        for (int i = 0; i < n; i++) {
+            int a = corners.get(3 * i), b = corners.get(3 * i + 1), c = corners.get(3 * i + 2), line = t.lines.get(i);
+            if (!valid(a, b, c, line, singular, v)) {
+                if (materials == null) {
+                    materials = new IntRuns(0);
+                    lines = new IntRuns(1);
+                    for (int k = 0; k < i; k++) {
+                        materials.add(t.materials.get(k));
+                        lines.add(t.lines.get(k));
+                    }
+                }
+                continue;
+            }
+            if (materials != null) {
+                corners.set(3 * kept, a);
+                corners.set(3 * kept + 1, b);
+                corners.set(3 * kept + 2, c);
+                materials.add(t.materials.get(i));
+                lines.add(line);
+            }
+            kept++;
+        }
+        if (kept == 0) return null;
+        corners.truncate(3 * kept);
+        return materials == null ? new Triangles(t.transform, kept, corners, t.materials, t.lines)
+                : new Triangles(t.transform, kept, corners, materials, lines);
+    }
+
+    /** Whether triangle a b c can be rendered; if not, says why at its line. */
+    private boolean valid(int a, int b, int c, int line, boolean singularTransform, Vertices v) {
+        boolean ok = indexOk(a, line, "ts");
+        ok &= indexOk(b, line, "ts");
+        ok &= indexOk(c, line, "ts");
+        if (!ok) return false;
+        // the normal (p_b − p_a) × (p_c − p_a), exactly zero for a degenerate triangle
+        double ax = v.component(a, 0), ay = v.component(a, 1), az = v.component(a, 2);
+        double ex = v.component(b, 0) - ax, ey = v.component(b, 1) - ay, ez = v.component(b, 2) - az;
+        double fx = v.component(c, 0) - ax, fy = v.component(c, 1) - ay, fz = v.component(c, 2) - az;
+        if (ey * fz - ez * fy == 0 && ez * fx - ex * fz == 0 && ex * fy - ey * fx == 0) {
+            diagnostics.warning(line, "ts: triangle " + a + " " + b + " " + c + " has zero area; left out");
+            return false;
+        }
+        if (singularTransform) {
+            singular(line);
             return false;
         }
         return true;

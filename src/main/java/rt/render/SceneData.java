@@ -80,7 +80,7 @@ final class SceneData {
             if (bvh == null) {
                 long start = System.nanoTime();
                 bvh = Intersector.accelerate(geometry);
-                bvhBuildNanos = System.nanoTime() - start;
+                bvhBuildNanos = System.nanoTime() - start + geometry.meshBuildNanos();
             }
             return bvh;
         }

@@ -3,10 +3,11 @@ package rt.scene;
 import rt.math.Affine;
 
 /**
- * One surface line of the input, resolved: vertex indices known to be valid, the material
- * and the composite model transform (CMT) current when it was read, and its line number.
+ * One sphere or plane line of the input, resolved: vertex index known to be valid, the
+ * material and the composite model transform (CMT) current when it was read, and its line
+ * number. (Triangles are kept apart, in flat arrays: {@link Triangles}.)
  */
-public sealed interface Surface permits Sphere, Plane, Triangle {
+public sealed interface Surface permits Sphere, Plane {
     Affine transform();
 
     Material material();

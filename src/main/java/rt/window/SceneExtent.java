@@ -9,7 +9,7 @@ import rt.scene.Instance;
 import rt.scene.Scene;
 import rt.scene.Sphere;
 import rt.scene.Surface;
-import rt.scene.Triangle;
+import rt.scene.Triangles;
 import rt.scene.Vertices;
 
 /** The world-space bounding box of a scene's bounded surfaces (spheres and triangles; planes are infinite). */
@@ -48,6 +48,10 @@ public record SceneExtent(Vec3 min, Vec3 max) {
 
         void add(Group g, Affine parent) {
             for (Surface s : g.surfaces()) add(s, parent.times(s.transform()));
+            for (Triangles t : g.triangles()) {
+                Affine m = parent.times(t.transform());
+                for (int i = 0; i < 3 * t.count(); i++) include(m.applyToPoint(v.position(t.corner(i / 3, i % 3))));
+            }
             for (Instance i : g.instances()) add(i.model(), parent.times(i.transform()));
         }
 
@@ -61,10 +65,6 @@ public record SceneExtent(Vec3 min, Vec3 max) {
                     include(i, component(c, i) - e);
                     include(i, component(c, i) + e);
                 }
-            } else if (s instanceof Triangle t) {
-                include(m.applyToPoint(v.position(t.a())));
-                include(m.applyToPoint(v.position(t.b())));
-                include(m.applyToPoint(v.position(t.c())));
             }
         }
 

@@ -22,24 +22,30 @@ class BvhTreeTest {
     /** Every box in exactly one leaf, every node's box containing what is below it. */
     static void checkTree(float[] original, int n, BvhTree t) {
         int[] seen = new int[n];
-        check(t, 0, original, seen, 0);
+        if (t.rootCount > 0) {
+            checkLeaf(t, t.rootBox, 0, t.rootCount, original, seen);
+        } else {
+            check(t, 0, t.rootBox, original, seen, 1);
+        }
         for (int i = 0; i < n; i++) assertThat(seen[i]).as("box %d", i).isEqualTo(1);
     }
 
-    static void check(BvhTree t, int node, float[] boxes, int[] seen, int depth) {
+    static void check(BvhTree t, int node, float[] box, float[] boxes, int[] seen, int depth) {
         assertThat(depth).isLessThanOrEqualTo(BvhTree.MAX_DEPTH);
-        int count = t.info[node] >>> 2;
-        if (count > 0) {
-            for (int k = t.link[node]; k < t.link[node] + count; k++) {
-                int p = t.primitives[k];
-                seen[p]++;
-                assertThat(contains(t.box, 6 * node, boxes, 6 * p)).isTrue();
-            }
-            return;
+        for (int i = 0; i < 2; i++) {
+            float[] child = new float[6];
+            for (int k = 0; k < 6; k++) child[k] = t.childBound(node, i, k);
+            assertThat(contains(box, 0, child, 0)).isTrue();
+            if (t.childCount(node, i) > 0) checkLeaf(t, child, t.childRef(node, i), t.childCount(node, i), boxes, seen);
+            else check(t, t.childRef(node, i), child, boxes, seen, depth + 1);
         }
-        for (int child : new int[] {node + 1, t.link[node]}) {
-            assertThat(contains(t.box, 6 * node, t.box, 6 * child)).isTrue();
-            check(t, child, boxes, seen, depth + 1);
+    }
+
+    static void checkLeaf(BvhTree t, float[] box, int first, int count, float[] boxes, int[] seen) {
+        for (int k = first; k < first + count; k++) {
+            int p = t.primitives[k];
+            seen[p]++;
+            assertThat(contains(box, 0, boxes, 6 * p)).isTrue();
         }
     }
 
@@ -62,7 +68,10 @@ class BvhTreeTest {
         float[] boxes = randomBoxes(n, 5, true);
         BvhTree t = BvhTree.build(boxes.clone(), n);
         checkTree(boxes, n, t);
-        for (int i = 0; i < t.nodeCount; i++) assertThat(t.info[i] >>> 2).isLessThanOrEqualTo(4);
+        for (int i = 0; i < t.nodes.length / BvhTree.NODE; i++) {
+            assertThat(t.childCount(i, 0)).isLessThanOrEqualTo(4);
+            assertThat(t.childCount(i, 1)).isLessThanOrEqualTo(4);
+        }
     }
 
     @Test

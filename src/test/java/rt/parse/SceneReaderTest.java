@@ -20,7 +20,7 @@ import rt.scene.Scene;
 import rt.scene.Settings;
 import rt.scene.Sphere;
 import rt.scene.Surface;
-import rt.scene.Triangle;
+import rt.scene.Triangles;
 
 class SceneReaderTest {
     static ReadResult read(String... lines) {
@@ -169,13 +169,15 @@ class SceneReaderTest {
                     "vv 5 5 5 0 1 0");
             assertThat(r.diagnostics()).isEmpty();
             assertThat(r.scene().root().surfaces()).extracting(s -> s.getClass().getSimpleName())
-                    .containsExactly("Triangle", "Sphere", "Plane");
+                    .containsExactly("Sphere", "Plane");
+            assertThat(r.scene().root().triangleCount()).isEqualTo(1);
         }
 
         @Test
         void anIndexBeyondTheLastVertexIsAnErrorAtTheReferringLine() {
             ReadResult r = read("vv 0 0 0 1 0 0", "ss 1", "ts 0 0 7", "pl 4 0.5", "cc 3");
             assertThat(r.scene().root().surfaces()).isEmpty();
+            assertThat(r.scene().root().triangles()).isEmpty();
             assertThat(r.scene().lights()).isEmpty();
             assertThat(r.diagnostics()).extracting(Diagnostic::line).containsExactly(2, 3, 4, 5);
             assertThat(r.diagnostics()).allMatch(d -> d.severity() == Diagnostic.Severity.ERROR);
@@ -187,6 +189,7 @@ class SceneReaderTest {
         void malformedIndicesIgnoreTheLine() {
             ReadResult r = read("vv 0 0 0 1 0 0", "ss -1", "ss 1.0", "ss a", "ts 0 0 x");
             assertThat(r.scene().root().surfaces()).isEmpty();
+            assertThat(r.scene().root().triangles()).isEmpty();
             assertThat(r.diagnostics()).hasSize(4).allMatch(d -> d.text().contains("not a non-negative integer"));
         }
 
@@ -194,6 +197,7 @@ class SceneReaderTest {
         void degenerateSurfacesAreLeftOutWithAWarning() {
             ReadResult r = read("vv 0 0 0 0 0 0", "vv 1 0 0 0 0 0", "vv 2 0 0 0 0 0", "ss 0", "ps 0", "ts 0 1 2", "ts 0 0 1");
             assertThat(r.scene().root().surfaces()).isEmpty();
+            assertThat(r.scene().root().triangles()).isEmpty();
             assertThat(messages(r)).containsExactly(
                     "rts:4: warning: ss: sphere of radius 0 (vertex 0 has a zero direction); left out",
                     "rts:5: warning: ps: plane normal is zero (vertex 0); left out",
@@ -204,11 +208,32 @@ class SceneReaderTest {
         @Test
         void surfacesRecordTheirLineAndIndices() {
             Group g = read("vv 0 0 0 0 0 1", "vv 1 0 0 0 0 1", "vv 0 1 0 0 0 1", "ts 2 1 0", "ss 1", "ps 0").scene().root();
-            assertThat(g.surfaces().get(0)).isInstanceOf(Triangle.class);
-            Triangle t = (Triangle) g.surfaces().get(0);
-            assertThat(List.of(t.a(), t.b(), t.c(), t.line())).containsExactly(2, 1, 0, 4);
-            assertThat(((Sphere) g.surfaces().get(1)).vertex()).isEqualTo(1);
-            assertThat(((Plane) g.surfaces().get(2)).line()).isEqualTo(6);
+            Triangles t = g.triangles().get(0);
+            assertThat(List.of(t.corner(0, 0), t.corner(0, 1), t.corner(0, 2), t.line(0))).containsExactly(2, 1, 0, 4);
+            assertThat(((Sphere) g.surfaces().get(0)).vertex()).isEqualTo(1);
+            assertThat(((Plane) g.surfaces().get(1)).line()).isEqualTo(6);
+        }
+
+        @Test
+        void trianglesAreKeptPerTransformInInputOrderWithTheirMaterials() {
+            ReadResult r = read("vv 0 0 0 0 0 1", "vv 1 0 0 0 0 1", "vv 0 1 0 0 0 1",
+                    "ts 0 1 2", "am 0.5 0.5 0.5", "ts 1 2 0", "tx 1 0 0", "ts 2 0 1", "ux", "ts 0 2 1", "ts 9 9 9");
+            Scene s = r.scene();
+            List<Triangles> t = s.root().triangles();
+            assertThat(t).hasSize(2); // the identity's (lines 4, 6, 10) and the translation's (line 8)
+            assertThat(t.get(0).transform().isIdentity()).isTrue();
+            assertThat(t.get(0).count()).isEqualTo(3);
+            assertThat(List.of(t.get(0).line(0), t.get(0).line(1), t.get(0).line(2))).containsExactly(4, 6, 10);
+            assertThat(List.of(t.get(0).corner(1, 0), t.get(0).corner(2, 1))).containsExactly(1, 2);
+            assertThat(t.get(1).count()).isEqualTo(1);
+            assertThat(t.get(1).line(0)).isEqualTo(8);
+            assertThat(s.materials().get(t.get(0).material(0))).isEqualTo(Material.DEFAULT);
+            assertThat(s.materials().get(t.get(0).material(1)).ambient()).isEqualTo(new Vec3(0.5, 0.5, 0.5));
+            assertThat(t.get(1).material(0)).isEqualTo(t.get(0).material(1));
+            assertThat(messages(r)).containsExactly(
+                    "rts:11: error: ts: vertex index 9 does not exist (the input has 3 vertices, 0..2); left out",
+                    "rts:11: error: ts: vertex index 9 does not exist (the input has 3 vertices, 0..2); left out",
+                    "rts:11: error: ts: vertex index 9 does not exist (the input has 3 vertices, 0..2); left out");
         }
     }
 

@@ -15,7 +15,7 @@ import org.junit.jupiter.api.Test;
 import rt.accel.SceneGeometry;
 import rt.parse.ReadResult;
 import rt.parse.SceneReader;
-import rt.scene.Triangle;
+import rt.scene.Triangles;
 import rt.scene.Vertices;
 
 class GeneratorsTest {
@@ -42,12 +42,13 @@ class GeneratorsTest {
     @Test
     void tessellatedSphereIsClosedWithTrueNormals() {
         ReadResult r = read(generate("sphere", "5000"));
-        var triangles = r.scene().root().surfaces().stream().filter(s -> s instanceof Triangle).map(s -> (Triangle) s).toList();
-        assertThat(triangles.size()).isBetween(4000, 6000);
+        assertThat(r.scene().root().triangles()).hasSize(1);
+        Triangles triangles = r.scene().root().triangles().get(0);
+        assertThat(triangles.count()).isBetween(4000, 6000);
         Vertices v = r.scene().vertices();
         Map<Long, Integer> edges = new HashMap<>();
-        for (Triangle t : triangles) {
-            int[] c = {t.a(), t.b(), t.c()};
+        for (int t = 0; t < triangles.count(); t++) {
+            int[] c = {triangles.corner(t, 0), triangles.corner(t, 1), triangles.corner(t, 2)};
             for (int k = 0; k < 3; k++) {
                 int p = c[k], q = c[(k + 1) % 3];
                 edges.merge(((long) Math.min(p, q) << 32) | Math.max(p, q), 1, Integer::sum);
@@ -56,8 +57,8 @@ class GeneratorsTest {
                 assertThat(v.direction(p).minus(v.position(p)).length()).isLessThan(1e-5);
             }
             // wound outwards: the facet normal points away from the centre
-            var a = v.position(t.a());
-            assertThat(v.position(t.b()).minus(a).cross(v.position(t.c()).minus(a)).dot(a)).isPositive();
+            var a = v.position(c[0]);
+            assertThat(v.position(c[1]).minus(a).cross(v.position(c[2]).minus(a)).dot(a)).isPositive();
         }
         assertThat(edges.values()).allMatch(n -> n == 2); // closed: every edge shared by exactly two triangles
     }

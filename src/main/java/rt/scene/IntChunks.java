@@ -1,0 +1,37 @@
+package rt.scene;
+
+import java.util.Arrays;
+
+/**
+ * A growing sequence of ints stored in chunks, so that growing it never copies what it holds:
+ * a doubling array would leave a garbage copy behind at every step, and a reader of a million
+ * triangles would make the heap grow into that garbage. Chunks double in size from 256 up to
+ * {@link Chunks#LARGEST}, so a small sequence stays small and a big one is a few large arrays.
+ *
+ * <p>The reader fills it ({@link #add}, {@link #set}, {@link #truncate}); the scene model then
+ * keeps it behind read-only accessors.
+ */
+public final class IntChunks {
+    private int[][] chunks = new int[8][];
+    private int size;
+
+    public int size() { return size; }
+
+    public int get(int i) { return chunks[Chunks.chunk(i)][Chunks.offset(i)]; }
+
+    public void set(int i, int v) { chunks[Chunks.chunk(i)][Chunks.offset(i)] = v; }
+
+    public void add(int v) {
+        int c = Chunks.chunk(size);
+        if (c == chunks.length) chunks = Arrays.copyOf(chunks, 2 * c);
+        if (chunks[c] == null) chunks[c] = new int[Chunks.length(c)];
+        chunks[c][Chunks.offset(size)] = v;
+        size++;
+    }
+
+    /** Drops the values from index n on. */
+    public void truncate(int n) {
+        if (n < 0 || n > size) throw new IndexOutOfBoundsException(n);
+        size = n;
+    }
+}
