@@ -194,15 +194,14 @@ public final class SceneGeometry {
         double cy = m[o + 4] * v[c] + m[o + 5] * v[c + 1] + m[o + 6] * v[c + 2] + m[o + 7] - ay;
         double cz = m[o + 8] * v[c] + m[o + 9] * v[c + 1] + m[o + 10] * v[c + 2] + m[o + 11] - az;
         unit(by * cz - bz * cy, bz * cx - bx * cz, bx * cy - by * cx, out, 0);
-        Vertices sv = mesh.vertices;
-        int na = mesh.sceneVertex[a / 3], nb = mesh.sceneVertex[b / 3], nc = mesh.sceneVertex[c / 3];
-        boolean curved = !zero(sv, na) && !zero(sv, nb) && !zero(sv, nc);
+        double[] n = mesh.normals;
+        boolean curved = !zero(n, a) && !zero(n, b) && !zero(n, c);
         if (!curved) {
             Arrays.fill(out, 3, 12, 0);
         } else {
-            worldNormal(sv, na, w, o, out, 3);
-            worldNormal(sv, nb, w, o, out, 6);
-            worldNormal(sv, nc, w, o, out, 9);
+            worldNormal(n, a, w, o, out, 3);
+            worldNormal(n, b, w, o, out, 6);
+            worldNormal(n, c, w, o, out, 9);
             double sx = out[3] + out[6] + out[9], sy = out[4] + out[7] + out[10], sz = out[5] + out[8] + out[11];
             if (out[0] * sx + out[1] * sy + out[2] * sz < 0) {
                 out[0] = -out[0];
@@ -212,13 +211,11 @@ public final class SceneGeometry {
         }
     }
 
-    private static boolean zero(Vertices v, int i) {
-        return v.component(i, 3) == 0 && v.component(i, 4) == 0 && v.component(i, 5) == 0;
-    }
+    private static boolean zero(double[] n, int at) { return n[at] == 0 && n[at + 1] == 0 && n[at + 2] == 0; }
 
-    /** normalise(Lᵀ · normalise(d_i)) with L the linear part of world→mesh: the inverse transpose of mesh→world. */
-    private static void worldNormal(Vertices v, int i, double[] w, int o, double[] out, int to) {
-        unit(v.component(i, 3), v.component(i, 4), v.component(i, 5), out, to);
+    /** normalise(Lᵀ · normalise(d)) with L the linear part of world→mesh: the inverse transpose of mesh→world. */
+    private static void worldNormal(double[] n, int at, double[] w, int o, double[] out, int to) {
+        unit(n[at], n[at + 1], n[at + 2], out, to);
         double dx = out[to], dy = out[to + 1], dz = out[to + 2];
         unit(w[o] * dx + w[o + 4] * dy + w[o + 8] * dz, w[o + 1] * dx + w[o + 5] * dy + w[o + 9] * dz,
                 w[o + 2] * dx + w[o + 6] * dy + w[o + 10] * dz, out, to);
@@ -285,18 +282,16 @@ public final class SceneGeometry {
     /**
      * Triangles of one model under one CMT, ready for the intersection tests: the corner
      * positions copied into one array of their own, numbered in the order the triangles use
-     * them, and the triangles in the order of their BVH's leaves (a leaf is a run of them), so
-     * that a ray crossing a leaf reads memory that lies together. Materials, lines and corner
-     * normals stay in the scene model, reached through {@link #original} and
-     * {@link #sceneVertex}, as they are needed only where a ray hits.
+     * them (with their normals, in an array of their own, read only where a ray hits), and the
+     * triangles in the order of their BVH's leaves (a leaf is a run of them), so that a ray
+     * crossing a leaf reads memory that lies together. Materials and lines stay in the scene
+     * model, reached through {@link #original}.
      */
     static final class Mesh {
-        /** x y z per mesh vertex. */
-        final double[] positions;
+        /** x y z per mesh vertex; its normal (the vertex's direction) is at the same place in {@link #normals}. */
+        final double[] positions, normals;
         /** Per triangle, the offsets of its three corners in {@link #positions} (3 × mesh vertex). */
         final int[] corners;
-        /** Per mesh vertex, its index in {@link #vertices} (whose direction is its normal). */
-        final int[] sceneVertex;
         final Vertices vertices;
         final Triangles source;
         /** The BVH over the triangles in this order, or null (then they keep the input order). */
@@ -340,16 +335,17 @@ public final class SceneGeometry {
                     corners[3 * i + k] = 3 * scratch[sv];
                 }
             }
-            sceneVertex = m == used.length ? used : Arrays.copyOf(used, m);
             positions = new double[3 * m];
+            normals = new double[3 * m];
             Arrays.fill(box, 0, 3, Double.POSITIVE_INFINITY);
             Arrays.fill(box, 3, 6, Double.NEGATIVE_INFINITY);
             for (int j = 0; j < m; j++) {
-                int sv = sceneVertex[j];
+                int sv = used[j];
                 scratch[sv] = -1;
                 for (int k = 0; k < 3; k++) {
                     double x = v.component(sv, k);
                     positions[3 * j + k] = x;
+                    normals[3 * j + k] = v.component(sv, 3 + k);
                     box[k] = Math.min(box[k], x);
                     box[3 + k] = Math.max(box[3 + k], x);
                 }
