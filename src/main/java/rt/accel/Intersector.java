@@ -25,18 +25,21 @@ public final class Intersector {
     private final SceneGeometry g;
     private final BvhTree top;
     private final BvhTree[] meshBvh;
-    private final boolean hasTriangles, hasBoxes;
     // the traversal stack: deferred children, as node or first primitive, primitive count (0: an interior node) and entry distance
     private final int[] stackNode = new int[4 * BvhTree.MAX_DEPTH + 16], stackCount = new int[4 * BvhTree.MAX_DEPTH + 16];
     private final double[] stackEntry = new double[4 * BvhTree.MAX_DEPTH + 16];
 
-    // the current ray and its precomputed forms
+    // the current ray and its precomputed forms, each made when first needed: the slab tests'
+    // reciprocals and near-child signs (boxReady), the watertight test's shear (shearReady)
     private double ox, oy, oz, dx, dy, dz, dd, ix, iy, iz;
+    private int nearSigns;
     private int kx, ky, kz;
     private double okx, oky, okz, shx, shy, shz;
+    private boolean boxReady, shearReady;
     // the world ray's, kept while the current ray is in an instance's space
     private double sox, soy, soz, sdx, sdy, sdz, sdd, six, siy, siz, sokx, soky, sokz, sshx, sshy, sshz;
-    private int skx, sky, skz;
+    private int snearSigns, skx, sky, skz;
+    private boolean sboxReady, sshearReady;
     // barycentrics of the last triangle hit by triangle(); whether sphere() last returned its far root
     private double ua, ub, uc;
     private boolean farRoot;
@@ -51,10 +54,6 @@ public final class Intersector {
         this.g = g;
         this.top = acc == null ? null : acc.top;
         this.meshBvh = acc == null ? new BvhTree[g.meshes.length] : acc.meshes;
-        this.hasTriangles = g.instanceCount > 0;
-        boolean boxes = top != null;
-        for (BvhTree b : meshBvh) boxes |= b != null;
-        this.hasBoxes = boxes;
     }
 
     /** The BVHs to use for {@code g}: a tree for each level with at least {@link #BVH_THRESHOLD} primitives. */
@@ -77,8 +76,18 @@ public final class Intersector {
         return new Bvh(top, meshes);
     }
 
-    /** Makes (o, d) the current ray; package-private for the micro-benchmarks of the single tests. */
+    /** Makes (o, d) the current ray with all its set-up made; package-private for the micro-benchmarks of the single tests. */
     void setRay(double ox, double oy, double oz, double dx, double dy, double dz) {
+        begin(ox, oy, oz, dx, dy, dz);
+        boxSetUp();
+        shearSetUp();
+    }
+
+    /**
+     * Makes (o, d) the current ray. Its set-up for box and triangle tests waits until a test
+     * needs it: a ray that meets no box (or only spheres and planes) never pays for it.
+     */
+    private void begin(double ox, double oy, double oz, double dx, double dy, double dz) {
         this.ox = ox;
         this.oy = oy;
         this.oz = oz;
@@ -86,13 +95,28 @@ public final class Intersector {
         this.dy = dy;
         this.dz = dz;
         dd = dx * dx + dy * dy + dz * dz;
-        if (hasBoxes) { // the slab tests' reciprocals: not needed where every level is linear
-            ix = 1 / dx;
-            iy = 1 / dy;
-            iz = 1 / dz;
-        }
-        if (!hasTriangles) return;
-        // watertight triangle set-up (Woop, Benthin, Wald, JCGT 2013): shear so the ray is +z
+        boxReady = shearReady = false;
+    }
+
+    /** The slab tests' reciprocals, and per axis whether the ray runs towards −∞ on it (bit a of {@link #nearSigns}). */
+    private void boxSetUp() {
+        ix = 1 / dx;
+        iy = 1 / dy;
+        iz = 1 / dz;
+        nearSigns = negative(dx) | negative(dy) << 1 | negative(dz) << 2;
+        boxReady = true;
+    }
+
+    /**
+     * 1 if x &lt; 0, else 0, from the sign bit rather than a compare (a branch the JIT saw go one
+     * way only in the first rays costs a recompilation when it goes the other): x + 0.0 turns
+     * −0 into +0, so its sign bit is x &lt; 0 for every x but NaN (a ray with a NaN direction
+     * meets nothing, in whatever order it is searched).
+     */
+    private static int negative(double x) { return (int) (Double.doubleToRawLongBits(x + 0.0) >>> 63); }
+
+    /** The watertight triangle set-up (Woop, Benthin, Wald, JCGT 2013): shear so the ray is +z. */
+    private void shearSetUp() {
         double ax = Math.abs(dx), ay = Math.abs(dy), az = Math.abs(dz);
         kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
         kx = kz == 2 ? 0 : kz + 1;
@@ -109,6 +133,7 @@ public final class Intersector {
         okx = comp(kx, ox, oy, oz);
         oky = comp(ky, ox, oy, oz);
         okz = comp(kz, ox, oy, oz);
+        shearReady = true;
     }
 
     private static double comp(int k, double x, double y, double z) {
@@ -119,9 +144,10 @@ public final class Intersector {
     private void enterInstance(int inst) {
         sox = ox; soy = oy; soz = oz; sdx = dx; sdy = dy; sdz = dz; sdd = dd; six = ix; siy = iy; siz = iz;
         skx = kx; sky = ky; skz = kz; sokx = okx; soky = oky; sokz = okz; sshx = shx; sshy = shy; sshz = shz;
+        snearSigns = nearSigns; sboxReady = boxReady; sshearReady = shearReady;
         final double[] w = g.worldToInstance;
         int o = 12 * inst;
-        setRay(w[o] * ox + w[o + 1] * oy + w[o + 2] * oz + w[o + 3],
+        begin(w[o] * ox + w[o + 1] * oy + w[o + 2] * oz + w[o + 3],
                 w[o + 4] * ox + w[o + 5] * oy + w[o + 6] * oz + w[o + 7],
                 w[o + 8] * ox + w[o + 9] * oy + w[o + 10] * oz + w[o + 11],
                 w[o] * dx + w[o + 1] * dy + w[o + 2] * dz,
@@ -132,6 +158,7 @@ public final class Intersector {
     private void leaveInstance() {
         ox = sox; oy = soy; oz = soz; dx = sdx; dy = sdy; dz = sdz; dd = sdd; ix = six; iy = siy; iz = siz;
         kx = skx; ky = sky; kz = skz; okx = sokx; oky = soky; okz = sokz; shx = sshx; shy = sshy; shz = sshz;
+        nearSigns = snearSigns; boxReady = sboxReady; shearReady = sshearReady;
     }
 
     /**
@@ -144,13 +171,13 @@ public final class Intersector {
     /** Finds the nearest hit in (tMin, tMax); fills {@code hit} and returns true if there is one. */
     public boolean nearest(double ox, double oy, double oz, double dx, double dy, double dz,
             double tMin, double tMax, Hit hit) {
-        setRay(ox, oy, oz, dx, dy, dz);
+        begin(ox, oy, oz, dx, dy, dz);
         best = tMax;
         found = false;
         out = hit;
         if (top == null) {
             for (int i = 0, n = g.boundedCount(); i < n; i++) nearestPrimitive(i, tMin, 0);
-        } else if (top.nodeCount > 0 && boxEntry(top.rootBox, 0, tMin, best) <= best) {
+        } else if (top.nodeCount > 0 && rootEntry(top, tMin, best) <= best) {
             if (top.rootCount > 0) {
                 nearestInTopLeaf(0, top.rootCount, tMin, 0);
             } else {
@@ -185,7 +212,7 @@ public final class Intersector {
         while (true) {
             int o = node << 4;
             int info = n[o + 14];
-            int near = nearSecond(info & 3) ? 1 : 0;
+            int near = (nearSigns >>> (info & 3)) & 1; // the child nearer the ray's origin first
             double e0 = boxEntry(n, o + 6 * near, tMin, best), e1 = boxEntry(n, o + 6 - 6 * near, tMin, best);
             int next = -1;
             if (e0 <= best) {
@@ -218,9 +245,6 @@ public final class Intersector {
         for (int k = first, end = first + count; k < end; k++) nearestPrimitive(top.primitives[k], tMin, sp);
     }
 
-    /** Whether the child nearer the ray's origin across a split on {@code axis} is the second (right) one. */
-    private boolean nearSecond(int axis) { return axis == 0 ? dx < 0 : axis == 1 ? dy < 0 : dz < 0; }
-
     private void push(int sp, int node, int count, double entry) {
         stackNode[sp] = node;
         stackCount[sp] = count;
@@ -252,8 +276,10 @@ public final class Intersector {
         Mesh mesh = g.meshes[meshIndex];
         BvhTree b = meshBvh[meshIndex];
         if (b == null) {
+            if (!shearReady) shearSetUp();
             for (int i = 0; i < mesh.count; i++) nearestTriangle(mesh, inst, i, tMin);
-        } else if (b.nodeCount > 0 && boxEntry(b.rootBox, 0, tMin, best) <= best) {
+        } else if (b.nodeCount > 0 && rootEntry(b, tMin, best) <= best) {
+            if (!shearReady) shearSetUp();
             if (b.rootCount > 0) nearestInMeshLeaf(b, mesh, inst, 0, b.rootCount, tMin);
             else nearestInMesh(b, mesh, inst, tMin, base);
         }
@@ -266,7 +292,7 @@ public final class Intersector {
         while (true) {
             int o = node << 4;
             int info = n[o + 14];
-            int near = nearSecond(info & 3) ? 1 : 0;
+            int near = (nearSigns >>> (info & 3)) & 1; // the child nearer the ray's origin first
             double e0 = boxEntry(n, o + 6 * near, tMin, best), e1 = boxEntry(n, o + 6 - 6 * near, tMin, best);
             int next = -1;
             if (e0 <= best) {
@@ -317,13 +343,18 @@ public final class Intersector {
     /** Whether any surface lies at t in (tMin, tMax) along the ray. */
     public boolean occluded(double ox, double oy, double oz, double dx, double dy, double dz,
             double tMin, double tMax) {
-        setRay(ox, oy, oz, dx, dy, dz);
+        begin(ox, oy, oz, dx, dy, dz);
         for (int i = 0; i < g.planeCount; i++) if (plane(i, tMin, tMax) < tMax) return true;
+        return search(tMin, tMax);
+    }
+
+    /** The search for any occluder of the current ray in (tMin, tMax), planes aside. */
+    private boolean search(double tMin, double tMax) {
         if (top == null) {
             for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, 0)) return true;
             return false;
         }
-        if (top.nodeCount == 0 || !(boxEntry(top.rootBox, 0, tMin, tMax) <= tMax)) return false;
+        if (top.nodeCount == 0 || !(rootEntry(top, tMin, tMax) <= tMax)) return false;
         if (top.rootCount > 0) return occludedInTopLeaf(0, top.rootCount, tMin, tMax, 0);
         // any hit will do, so no order: the left child first
         final int[] n = top.nodes;
@@ -371,10 +402,12 @@ public final class Intersector {
         Mesh mesh = g.meshes[meshIndex];
         BvhTree b = meshBvh[meshIndex];
         if (b == null) {
+            if (!shearReady) shearSetUp();
             for (int i = 0; i < mesh.count; i++) if (triangle(mesh, i, tMin, tMax) < tMax) return true;
             return false;
         }
-        if (b.nodeCount == 0 || !(boxEntry(b.rootBox, 0, tMin, tMax) <= tMax)) return false;
+        if (b.nodeCount == 0 || !(rootEntry(b, tMin, tMax) <= tMax)) return false;
+        if (!shearReady) shearSetUp();
         if (b.rootCount > 0) return occludedInMeshLeaf(b, mesh, 0, b.rootCount, tMin, tMax);
         final int[] n = b.nodes;
         int sp = base, node = 0;
@@ -405,6 +438,12 @@ public final class Intersector {
     private boolean occludedInMeshLeaf(BvhTree b, Mesh mesh, int first, int count, double tMin, double tMax) {
         for (int k = first, end = first + count; k < end; k++) if (triangle(mesh, k, tMin, tMax) < tMax) return true;
         return false;
+    }
+
+    /** {@link #boxEntry} for a tree's root box, making the ray's box set-up first if it has none yet. */
+    private double rootEntry(BvhTree b, double tMin, double tMax) {
+        if (!boxReady) boxSetUp();
+        return boxEntry(b.rootBox, 0, tMin, tMax);
     }
 
     /**
@@ -533,20 +572,26 @@ public final class Intersector {
     double triangle(Mesh mesh, int i, double tMin, double tMax) {
         final double[] p = mesh.positions;
         final int[] c = mesh.corners;
+        final int kx = this.kx, ky = this.ky, kz = this.kz;
+        final double ox = okx, oy = oky, oz = okz, sx = shx, sy = shy;
         int a = c[3 * i], b = c[3 * i + 1], e = c[3 * i + 2];
-        double ax = p[a + kx] - okx, ay = p[a + ky] - oky, az = p[a + kz] - okz;
-        double bx = p[b + kx] - okx, by = p[b + ky] - oky, bz = p[b + kz] - okz;
-        double cx = p[e + kx] - okx, cy = p[e + ky] - oky, cz = p[e + kz] - okz;
-        ax -= shx * az;
-        ay -= shy * az;
-        bx -= shx * bz;
-        by -= shy * bz;
-        cx -= shx * cz;
-        cy -= shy * cz;
+        double az = p[a + kz] - oz, bz = p[b + kz] - oz, cz = p[e + kz] - oz;
+        double ax = p[a + kx] - ox - sx * az, ay = p[a + ky] - oy - sy * az;
+        double bx = p[b + kx] - ox - sx * bz, by = p[b + ky] - oy - sy * bz;
+        double cx = p[e + kx] - ox - sx * cz, cy = p[e + ky] - oy - sy * cz;
         double u = cx * by - cy * bx;
         double v = ax * cy - ay * cx;
         double w = bx * ay - by * ax;
         if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return Double.POSITIVE_INFINITY;
+        return triangleDistance(p, a, b, e, u, v, w, az, bz, cz, tMin, tMax);
+    }
+
+    // Split from triangle() so that the edge test, which rejects most of the triangles a ray
+    // is tested against, is small enough for the JIT to inline into the traversal loops.
+
+    /** The rest of {@link #triangle}, once the ray is known to pass inside the edges (u, v, w). */
+    private double triangleDistance(double[] p, int a, int b, int e, double u, double v, double w,
+            double az, double bz, double cz, double tMin, double tMax) {
         double det = u + v + w;
         if (det == 0) return Double.POSITIVE_INFINITY;
         if (!inRange((u * az + v * bz + w * cz) * shz / det, tMin, tMax)) return Double.POSITIVE_INFINITY;
