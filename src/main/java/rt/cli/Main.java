@@ -7,15 +7,12 @@ import java.io.BufferedOutputStream;
 import java.io.FileDescriptor;
 import java.io.FileOutputStream;
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.PrintStream;
-import java.io.SequenceInputStream;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
@@ -26,11 +23,14 @@ import rt.output.PngWriter;
 import rt.parse.Diagnostic;
 import rt.parse.ReadResult;
 import rt.parse.SceneReader;
+import rt.parse.SourceInput;
+import rt.parse.SourceMap;
 import rt.render.Image;
 import rt.render.Mode;
 import rt.render.RayStats;
 import rt.render.RenderOptions;
 import rt.render.Renderer;
+import rt.watch.Snapshot;
 import rt.window.ViewWindow;
 
 /** {@code java -jar rt.jar [options] [FILE...] < scene.rts > out.png} */
@@ -38,20 +38,30 @@ import rt.window.ViewWindow;
         description = {
             "Renders an RTS scene, read from standard input (or from the FILEs, concatenated in order), "
                     + "and writes a PNG image to standard output or to the --output file (or, with --window, "
-                    + "shows it in a window you can move the view in).", ""},
+                    + "shows it in a window you can move the view in). With --output-dir, each FILE is a scene "
+                    + "of its own, rendered to DIR/NAME.png in one run.", ""},
         footer = {"", "Exit status:", "  0  image written (input messages, if any, were printed), or the window closed",
             "  1  --strict, and the input had warnings or errors: no image", "  2  bad command line",
             "  3  input unreadable, output unwritable, or standard output is a terminal;",
             "     or --window found no display",
             "  4  internal error",
-            "", "Messages about the input go to standard error as rts:LINE: warning|error: text",
-            "", "Example: java -jar rt.jar < scene.rts > out.png"})
+            "  With --output-dir: the worst over the scenes, in the order 4, 3, 1, 0.",
+            "", "Messages about the input go to standard error as FILE:LINE: warning|error: text",
+            "(rts:LINE when the scene comes from standard input)",
+            "", "Examples:", "  java -jar rt.jar < scene.rts > out.png",
+            "  java -jar rt.jar --output-dir renders scenes/course/*.rts",
+            "  java -jar rt.jar compare expected-images/course renders",
+            "  (rt compare --help documents compare)"})
 public final class Main implements Callable<Integer> {
     @Parameters(arity = "0..*", paramLabel = "FILE", description = "scene files, read in order as one input (default: standard input)")
     private List<Path> files = new ArrayList<>();
 
     @Option(names = {"-o", "--output"}, paramLabel = "FILE", description = "write the PNG here instead of standard output")
     private Path output;
+
+    @Option(names = "--output-dir", paramLabel = "DIR", description = "batch: render each FILE as a scene of its own into DIR/NAME.png"
+            + " (NAME: the file name without .rts; DIR is made if missing), the other options applying to all")
+    private Path outputDir;
 
     @Option(names = "--size", paramLabel = "WxH", converter = SizeConverter.class, description = "image size (default: 512x512)")
     Size size = new Size(512, 512);
@@ -72,36 +82,58 @@ public final class Main implements Callable<Integer> {
     @Option(names = "--threshold", paramLabel = "T", description = "with --adaptive: refine while a pixel's contrast or error exceeds T of 255 levels (default: 2)")
     private Double threshold; // null: not given
 
-    @Option(names = "--precise", description = "precise mode: renormalised curved-triangle normals, scale-aware shadow rays")
+    @Option(names = "--precise", description = "precise mode: renormalised curved-triangle normals, scale-aware shadow rays, "
+            + "shadow rays of curved triangles from the smooth surface (no shadow terminator)")
     private boolean precise;
 
     @Option(names = "--strict", description = "any warning or error in the input: exit 1 without writing an image")
     private boolean strict;
 
-    @Option(names = "--window", description = "show the scene in a window instead of writing a PNG: arrow keys turn, W/S/A/D move, R resets, Ctrl+S saves the view (docs/window.md)")
+    @Option(names = "--window", description = "show the scene in a window instead of writing a PNG: arrow keys turn, W/S/A/D move, R resets, Ctrl+S saves the view; it follows the FILEs, rendering each save (docs/window.md)")
     private boolean window;
 
     @Option(names = "--stats", description = "print scene, acceleration and ray statistics to standard error")
     private boolean stats;
 
     private final PrintStream err;
+    /** With --window: the input as read, which the window follows when it is files. */
+    private Snapshot windowInput;
 
     Main(PrintStream err) { this.err = err; }
 
     public static void main(String[] args) {
-        System.exit(run(args, System.err));
+        System.exit(run(args, System.out, System.err));
     }
 
     /** Runs the command line as {@code main} would, messages to {@code err}; returns the exit status. */
-    public static int run(String[] args, PrintStream err) {
+    public static int run(String[] args, PrintStream err) { return run(args, System.out, err); }
+
+    /**
+     * Runs the command line as {@code main} would, messages to {@code err} and the text that
+     * {@code compare} prints to {@code out} (a render's PNG goes to the standard output itself);
+     * returns the exit status.
+     */
+    public static int run(String[] args, PrintStream out, PrintStream err) {
         Main direct = FastPath.parse(args, err);
         if (direct != null) return direct.callReportingErrors();
         CommandLine cl = new CommandLine(new Main(err));
+        cl.addSubcommand("compare", new CompareCommand(out, err));
+        cl.setOut(new java.io.PrintWriter(out, true));
         cl.setErr(new java.io.PrintWriter(err, true));
         cl.setExecutionExceptionHandler((e, cmd, parsed) -> crashed(e, err));
+        cl.setExecutionStrategy(parsed -> {
+            // 'rt --size 8x8 compare a b': picocli would run compare and drop the render options unsaid
+            if (parsed.hasSubcommand() && (!parsed.matchedOptions().isEmpty() || !parsed.matchedPositionals().isEmpty())) {
+                err.println("rt: '" + parsed.subcommand().commandSpec().name() + "' must come first: rt "
+                        + parsed.subcommand().commandSpec().name() + " [options] ...");
+                return ExitCode.USAGE;
+            }
+            return new CommandLine.RunLast().execute(parsed);
+        });
         cl.setParameterExceptionHandler((e, a) -> {
-            err.println("rt: " + e.getMessage());
-            err.println("Try 'rt --help' for the options.");
+            String name = e.getCommandLine().getCommandSpec().qualifiedName();
+            err.println(name + ": " + e.getMessage());
+            err.println("Try '" + name + " --help' for the options.");
             return ExitCode.USAGE;
         });
         try {
@@ -112,12 +144,15 @@ public final class Main implements Callable<Integer> {
     }
 
     /** The one-line report of a failure inside rt (a bug, or memory too small for the scene). */
-    private static int crashed(Throwable e, PrintStream err) {
+    private static int crashed(Throwable e, PrintStream err) { return crashed(e, err, "rt: "); }
+
+    /** As {@link #crashed(Throwable, PrintStream)}, the message starting with {@code prefix} ({@code rt: FILE: } in a batch). */
+    static int crashed(Throwable e, PrintStream err, String prefix) {
         if (e instanceof OutOfMemoryError) {
-            err.println("rt: out of memory: the scene needs more than the " + (Runtime.getRuntime().maxMemory() >> 20)
+            err.println(prefix + "out of memory: the scene needs more than the " + (Runtime.getRuntime().maxMemory() >> 20)
                     + " MB Java was given (run java -Xmx...)");
         } else {
-            err.println("rt: internal error: " + e + " (please report it, with the scene)");
+            err.println(prefix + "internal error: " + e + " (please report it, with the scene)");
             if (System.getenv("RT_DEBUG") != null) e.printStackTrace(err);
         }
         return ExitCode.INTERNAL;
@@ -138,32 +173,52 @@ public final class Main implements Callable<Integer> {
             if (used != spp) err.println("rt: warning: --adaptive refines in powers of 4: at most " + used + " samples per pixel, not " + spp);
         }
         if (window && output != null) return usage("--window shows the image in a window; it cannot be used with -o");
-        if (!window && output == null && Terminal.isTerminal(1)) {
+        if (outputDir != null) {
+            if (output != null) return usage("--output-dir writes DIR/NAME.png for each FILE; it cannot be used with -o");
+            if (window) return usage("--output-dir writes images; it cannot be used with --window");
+            if (files.isEmpty()) return usage("--output-dir needs the scene FILEs to render (one image each)");
+        }
+        if (!window && output == null && outputDir == null && Terminal.isTerminal(1)) {
             err.println("rt: standard output is a terminal; not writing PNG bytes there.");
             err.println("Redirect it, as in: rt < scene.rts > out.png   (or use -o out.png)");
             return ExitCode.IO;
         }
+        RenderOptions options = new RenderOptions(size.width(), size.height(), spp, precise ? Mode.PRECISE : Mode.REFERENCE, threads,
+                adaptive, threshold == null ? RenderOptions.DEFAULT_THRESHOLD : threshold);
+        if (outputDir != null) return Batch.run(this, options);
+        return render(files, output, options, "rt: ");
+    }
+
+    /**
+     * Reads {@code scene} (standard input when empty), then renders it to {@code target}
+     * (standard output when null) or shows it in the window; returns the exit status. The
+     * messages that are not about a line of the input begin with {@code prefix}.
+     */
+    int render(List<Path> scene, Path target, RenderOptions options, String prefix) throws IOException {
         long start = System.nanoTime();
         ReadResult read;
-        try (InputStream in = input()) {
+        try (SourceInput in = input(scene)) {
             read = SceneReader.read(in);
         } catch (NoSuchFileException e) {
             err.println("rt: cannot read " + e.getFile() + ": no such file");
             return ExitCode.IO;
         } catch (IOException e) {
-            err.println("rt: cannot read the input: " + e.getMessage());
+            err.println(prefix + "cannot read the input: " + e.getMessage());
             return ExitCode.IO;
         }
         long readNanos = System.nanoTime() - start;
-        for (Diagnostic d : read.diagnostics()) err.println(d.format());
+        for (Diagnostic d : read.diagnostics()) err.println(d.format(read.sources()));
         if (strict && !read.diagnostics().isEmpty()) {
-            err.println("rt: --strict: " + read.diagnostics().size() + " problem(s) in the input; no image written");
+            err.println(prefix + "--strict: " + read.diagnostics().size() + " problem(s) in the input; no image written");
             return ExitCode.INPUT_REJECTED;
         }
 
-        RenderOptions options = new RenderOptions(size.width(), size.height(), spp, precise ? Mode.PRECISE : Mode.REFERENCE, threads,
-                adaptive, threshold == null ? RenderOptions.DEFAULT_THRESHOLD : threshold);
-        if (window) return showWindow(read.scene(), options);
+        if (window) {
+            ViewWindow w = openWindow(read, options);
+            read = null; // the window keeps what it renders from: let the scene model and the input's bytes go
+            windowInput = null;
+            return w == null ? ExitCode.IO : awaitClosed(w);
+        }
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         rt.scene.Camera camera = read.scene().camera();
@@ -182,43 +237,50 @@ public final class Main implements Callable<Integer> {
         }
         long renderNanos = System.nanoTime() - renderStart;
 
-        try (OutputStream out = output == null
+        try (OutputStream out = target == null
                 ? new BufferedOutputStream(new FileOutputStream(FileDescriptor.out), 1 << 16)
-                : new BufferedOutputStream(Files.newOutputStream(output), 1 << 16)) {
+                : new BufferedOutputStream(Files.newOutputStream(target), 1 << 16)) {
             PngWriter.write(image, out);
         } catch (IOException e) {
-            err.println("rt: cannot write the image" + (output == null ? "" : " to " + output) + ": " + e.getMessage());
+            err.println(prefix + "cannot write the image" + (target == null ? "" : " to " + target) + ": " + e.getMessage());
             return ExitCode.IO;
         }
         if (stats) {
             RayStats r = renderer.lastStats();
-            err.printf("rt: %d lines read in %.1f ms%n", lines, readNanos / 1e6);
-            err.printf("rt: %d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
-                    + " (scene set-up %.1f ms)%n", renderer.primitiveCount(), renderer.storedTriangleCount(),
+            err.printf("%s%d lines read in %.1f ms%n", prefix, lines, readNanos / 1e6);
+            err.printf("%s%d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
+                    + " (scene set-up %.1f ms)%n", prefix, renderer.primitiveCount(), renderer.storedTriangleCount(),
                     renderer.meshInstanceCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,
                     (renderStart - compileStart) / 1e6);
-            err.printf("rt: rays: %d primary, %d shadow, %d reflection%n", r.primary(), r.shadow(), r.reflection());
-            err.printf("rt: render %.1f ms with %d threads, %.2f M rays/s%n", renderNanos / 1e6, threads,
+            err.printf("%srays: %d primary, %d shadow, %d reflection%n", prefix, r.primary(), r.shadow(), r.reflection());
+            err.printf("%srender %.1f ms with %d threads, %.2f M rays/s%n", prefix, renderNanos / 1e6, threads,
                     r.total() / (renderNanos / 1e3));
         }
         return ExitCode.OK;
     }
 
-    private int showWindow(rt.scene.Scene scene, RenderOptions options) {
+    /** The window on the input just read, or null (said why) when there is no display. */
+    private ViewWindow openWindow(ReadResult read, RenderOptions options) {
         if (GraphicsEnvironment.isHeadless()) return noDisplay("no display (is DISPLAY set?)");
         try {
-            ViewWindow.showAndWait(scene, options, Path.of("").toAbsolutePath(), System.out, err);
+            return ViewWindow.show(windowInput, read, options, strict, Path.of("").toAbsolutePath(), System.out, err);
         } catch (HeadlessException | AWTError e) {
             return noDisplay(e.getMessage());
+        }
+    }
+
+    private ViewWindow noDisplay(String why) {
+        err.println("rt: --window cannot open a window: " + why);
+        return null;
+    }
+
+    private static int awaitClosed(ViewWindow w) {
+        try {
+            w.awaitClosed();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
         return ExitCode.OK;
-    }
-
-    private int noDisplay(String why) {
-        err.println("rt: --window cannot open a window: " + why);
-        return ExitCode.IO;
     }
 
     /** {@link #call()} with the execution exception handler's behaviour, for the fast path. */
@@ -229,6 +291,21 @@ public final class Main implements Callable<Integer> {
             return crashed(e, err);
         }
     }
+
+    /** {@link #render} for one scene of a batch: a failure inside rt is reported for that scene, and the batch goes on. */
+    int renderReportingErrors(List<Path> scene, Path target, RenderOptions options, String prefix) {
+        try {
+            return render(scene, target, options, prefix);
+        } catch (Exception | Error e) {
+            return crashed(e, err, prefix);
+        }
+    }
+
+    PrintStream err() { return err; }
+
+    Path outputDir() { return outputDir; }
+
+    List<Path> files() { return files; }
 
     /**
      * The common command lines (no arguments, or only well-formed options and files) parsed
@@ -255,7 +332,7 @@ public final class Main implements Callable<Integer> {
                         case "--strict" -> { if (value != null) return null; m.strict = true; }
                         case "--stats" -> { if (value != null) return null; m.stats = true; }
                         case "--adaptive" -> { if (value != null) return null; m.adaptive = true; }
-                        case "-o", "--output", "--size", "--threads", "--spp", "--threshold" -> {
+                        case "-o", "--output", "--output-dir", "--size", "--threads", "--spp", "--threshold" -> {
                             if (value == null) {
                                 if (i + 1 >= args.length) return null;
                                 value = args[++i];
@@ -266,11 +343,12 @@ public final class Main implements Callable<Integer> {
                                 case "--threads" -> m.threads = Integer.parseInt(value);
                                 case "--spp" -> m.samples = Integer.parseInt(value);
                                 case "--threshold" -> m.threshold = Double.parseDouble(value);
+                                case "--output-dir" -> m.outputDir = Path.of(value);
                                 default -> m.output = Path.of(value);
                             }
                         }
                         default -> {
-                            if (a.startsWith("-") || value != null) return null;
+                            if (a.startsWith("-") || value != null || a.equals("compare")) return null; // compare: a subcommand
                             m.files.add(Path.of(a));
                         }
                     }
@@ -287,16 +365,17 @@ public final class Main implements Callable<Integer> {
         return ExitCode.USAGE;
     }
 
-    private InputStream input() throws IOException {
-        if (files.isEmpty()) {
-            if (Terminal.isTerminal(0)) err.println("rt: reading the scene from the terminal; end it with Ctrl-D");
-            return System.in;
+    /**
+     * Standard input, or the scene's files as one input whose lines messages name by file.
+     * With --window it is first read whole into {@link #windowInput}, whose files the window follows.
+     */
+    private SourceInput input(List<Path> scene) throws IOException {
+        if (scene.isEmpty() && Terminal.isTerminal(0)) err.println("rt: reading the scene from the terminal; end it with Ctrl-D");
+        if (window) {
+            windowInput = scene.isEmpty() ? Snapshot.of(SourceMap.STANDARD_INPUT_NAME, System.in.readAllBytes()) : Snapshot.read(scene);
+            return SourceInput.of(windowInput.names(), windowInput.streams());
         }
-        List<InputStream> streams = new ArrayList<>();
-        for (Path f : files) {
-            streams.add(Files.newInputStream(f));
-        }
-        return new SequenceInputStream(Collections.enumeration(streams));
+        return scene.isEmpty() ? SourceInput.of(System.in) : SourceInput.open(scene);
     }
 
     /** An image size in pixels. */

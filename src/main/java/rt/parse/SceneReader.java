@@ -60,9 +60,15 @@ public final class SceneReader {
 
     private SceneReader() {}
 
-    /** Reads a whole input stream. I/O failures are the only exceptions. */
+    /** Reads a whole input stream; its lines are named {@code rts:LINE}. I/O failures are the only exceptions. */
     public static ReadResult read(InputStream input) throws IOException {
         return new SceneReader().run(input);
+    }
+
+    /** Reads named sources (files) as one input; the result places every line in its own file. */
+    public static ReadResult read(SourceInput input) throws IOException {
+        ReadResult r = new SceneReader().run(input);
+        return new ReadResult(r.scene(), r.diagnostics(), r.lines(), input.map());
     }
 
     /** Reads scene text (tests, tools). */
@@ -402,7 +408,7 @@ public final class SceneReader {
         if (open != null) {
             // checked before the name so a nested 'so' is always reported as what it is
             diagnostics.error(line, "so: model '" + open.name + "' (line " + open.line + ") is still open;"
-                    + " models cannot be nested, line ignored");
+                    + " models cannot be nested, line ignored", open.line);
             return;
         }
         String name = name(line, "so");
@@ -411,7 +417,7 @@ public final class SceneReader {
         ModelDefinition earlier = models.putIfAbsent(name, open);
         if (earlier != null) {
             diagnostics.error(line, "so: model '" + name + "' is already defined at line " + earlier.line
-                    + "; this definition cannot be instanced by name");
+                    + "; this definition cannot be instanced by name", earlier.line);
         }
         allModels.add(open);
     }
