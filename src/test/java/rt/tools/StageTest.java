@@ -25,7 +25,7 @@ import rt.math.Vec3;
 import rt.scene.Camera;
 import rt.scene.Material;
 import rt.scene.Scene;
-import rt.scene.Triangle;
+import rt.tools.StagedScenes.Triangle;
 
 class StageTest {
     @TempDir Path dir;

@@ -10,6 +10,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.List;
 import java.util.regex.Pattern;
 import rt.math.Vec3;
@@ -19,12 +20,11 @@ import rt.render.Image;
 import rt.render.Mode;
 import rt.render.RenderOptions;
 import rt.render.Renderer;
-import rt.scene.Group;
 import rt.scene.Material;
 import rt.scene.Plane;
 import rt.scene.Scene;
 import rt.scene.Surface;
-import rt.scene.Triangle;
+import rt.scene.Triangles;
 
 /** Test helpers for staged scenes: running the generator, checking the numbers, rendering, finding the model's pixels. */
 final class StagedScenes {
@@ -126,13 +126,10 @@ final class StagedScenes {
 
         private static Renderer renderer(Scene s, Mode mode) { return new Renderer(s, new RenderOptions(128, 128, 1, mode, 2)); }
 
+        /** The scene with every triangle's material replaced (the ground, a plane, keeps its own). */
         private static Scene repainted(Scene s, Vec3 ambient) {
             Material m = new Material(ambient, Vec3.ZERO, Vec3.ZERO, 1);
-            List<Surface> surfaces = new ArrayList<>();
-            for (Surface x : s.root().surfaces()) {
-                surfaces.add(x instanceof Triangle t ? new Triangle(t.a(), t.b(), t.c(), t.transform(), m, t.line()) : x);
-            }
-            return new Scene(s.vertices(), new Group(surfaces, s.root().instances()), s.lights(), s.camera(),
+            return new Scene(s.vertices(), Collections.nCopies(s.materials().size(), m), s.root(), s.lights(), s.camera(),
                     s.settings().withMirrorDepth(0));
         }
     }
@@ -184,9 +181,16 @@ final class StagedScenes {
         return n == 0 ? 0 : sum / n;
     }
 
+    /** One triangle of a scene's top level, as the tests look at it. */
+    record Triangle(int a, int b, int c, Material material, int line) {}
+
     static List<Triangle> triangles(Scene s) {
         List<Triangle> t = new ArrayList<>();
-        for (Surface x : s.root().surfaces()) if (x instanceof Triangle tr) t.add(tr);
+        for (Triangles tr : s.root().triangles()) {
+            for (int i = 0; i < tr.count(); i++) {
+                t.add(new Triangle(tr.corner(i, 0), tr.corner(i, 1), tr.corner(i, 2), s.materials().get(tr.material(i)), tr.line(i)));
+            }
+        }
         return t;
     }
 
