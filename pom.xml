@@ -39,13 +39,6 @@
       <version>${assertj.version}</version>
       <scope>test</scope>
     </dependency>
-    <!-- plots for the accuracy benchmark (src/test/java/rt/bench) only: test scope keeps rt.jar lean -->
-    <dependency>
-      <groupId>org.knowm.xchart</groupId>
-      <artifactId>xchart</artifactId>
-      <version>${xchart.version}</version>
-      <scope>test</scope>
-    </dependency>
     <!-- property-based fuzzing of the reader -->
     <dependency>
       <groupId>net.jqwik</groupId>
@@ -111,9 +104,9 @@
     </plugins>
   </build>
   <profiles>
-    <!-- JMH micro-benchmarks in src/bench/java, outside the normal build:
-         mvn -q -B -Pbench compile dependency:build-classpath -Dmdep.outputFile=target/bench.classpath
-         then bench/run-jmh.sh (docs/performance.md) -->
+    <!-- Every benchmark lives under bench/ (bench/README.md); its Java sources (bench/java: JMH
+         kernels, the accuracy benchmark) are compiled only with this profile, so `mvn test` and
+         rt.jar never see them. bench/run-jmh.sh and bench/accuracy.sh build and run them. -->
     <profile>
       <id>bench</id>
       <properties>
@@ -131,6 +124,12 @@
           <version>${jmh.version}</version>
           <scope>provided</scope>
         </dependency>
+        <!-- plots of the accuracy benchmark -->
+        <dependency>
+          <groupId>org.knowm.xchart</groupId>
+          <artifactId>xchart</artifactId>
+          <version>${xchart.version}</version>
+        </dependency>
       </dependencies>
       <build>
         <plugins>
@@ -144,7 +143,7 @@
                 <phase>generate-sources</phase>
                 <goals><goal>add-source</goal></goals>
                 <configuration>
-                  <sources><source>src/bench/java</source></sources>
+                  <sources><source>bench/java</source></sources>
                 </configuration>
               </execution>
             </executions>

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Builds the JMH micro-benchmarks (profile "bench", src/bench/java) and runs them.
+# Builds the JMH micro-benchmarks (profile "bench", bench/java/rt/accel) and runs them.
 #   bench/run-jmh.sh                 all: single tests, threshold crossover, mesh traversal
 #   bench/run-jmh.sh ARGS...         passed to JMH (e.g. IntersectionBench -f 1)
 set -e

@@ -16,7 +16,7 @@ import rt.accel.SceneGeometry.Mesh;
 public final class Intersector {
     /**
      * Below this many primitives a linear search beats a BVH (measured with the JMH
-     * benchmark in src/bench: see docs/performance.md).
+     * benchmark in bench/java: see docs/performance.md).
      */
     public static final int BVH_THRESHOLD = 8;
     /** Widens box exits by 2γ₃ so rounding never culls a box the ray touches (pbrt-v4 §6.8). */
