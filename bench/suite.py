@@ -3,7 +3,8 @@
 from rt --stats and the GC log. Run through bench/run-suite.sh (which builds the jar).
 
   suite.py suite  [--runs N] [--quick]   the scene table (markdown) for docs/performance.md
-  suite.py povray [--runs N]             rt against POV-Ray 3.7 on the three-sphere scenes
+  suite.py povray [--runs N]             rt against POV-Ray 3.7 and the JVM floor on the three-sphere scenes
+  suite.py models [--runs N]             staged real models (RT_MODELS, default ../shared/models) at 1024²
   suite.py scaling [--runs N]            1 and 2 threads on the 10^5-triangle sphere
 
 Every timing is the median wall time of N runs of the whole process; the runs of all
@@ -13,8 +14,20 @@ import argparse, os, re, shutil, statistics, subprocess, sys, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "bench-out")
-JAR = os.path.join(ROOT, "target", "rt.jar")
-REF = os.path.join(os.path.dirname(ROOT), "shared", "reference")
+JAR = os.environ.get("RT_JAR", os.path.join(ROOT, "target", "rt.jar"))
+
+
+def shared(name):
+    """../shared/NAME beside the checkout, or beside any folder above it (a worktree)."""
+    d = ROOT
+    while os.path.dirname(d) != d:
+        d = os.path.dirname(d)
+        if os.path.isdir(os.path.join(d, "shared", name)):
+            return os.path.join(d, "shared", name)
+    return os.path.join(os.path.dirname(ROOT), "shared", name)
+
+
+REF = os.environ.get("RT_REFERENCE", shared("reference"))
 RT = ["java", "-jar", JAR]
 
 
@@ -120,24 +133,63 @@ def xmx(args):
     print(f"-Xmx{mb}m ({tris} triangles × 150 B): exit {r.returncode} {r.stderr.decode().strip()[:200]}")
 
 
-def povray(args):
+def povray_cmd(pov, png, size):
+    """POV-Ray 3.7 on 2 threads, no anti-aliasing, no display; File_Gamma=1 writes the linear
+    values as rt does (POV's default sRGB encoding would brighten its image, not change its time)."""
     if not shutil.which("povray"):
         raise SystemExit("povray is not installed (apt-get install povray)")
+    return ["povray", f"+I{pov}", f"+O{png}", f"+W{size}", f"+H{size}", "-A", "+WT2", "-D", "-GA", "-V", "File_Gamma=1.0"]
+
+
+def povray(args):
     pov = os.path.join(ROOT, "bench", "povray")
     cmds = {}
     for scene in ("3s", "3s-with-checks"):
         for size in (512, 2048):
             cmds[f"rt {scene} {size}²"] = (RT + ["--size", f"{size}x{size}", "-o", os.path.join(OUT, "rt.png")],
                                            os.path.join(REF, scene + ".rts"))
-            cmds[f"povray {scene} {size}²"] = (["povray", f"+I{pov}/{scene}.pov", f"+O{OUT}/pov.png", f"+W{size}",
-                                                f"+H{size}", "-A", "+WT2", "-D", "-GA", "-V"], None)
+            cmds[f"povray {scene} {size}²"] = (povray_cmd(f"{pov}/{scene}.pov", f"{OUT}/pov.png", size), None)
+    cmds["floor"] = (floor(), None)
     med = medians(cmds, args.runs)
-    print(f"| scene | size | rt (s) | POV-Ray (s) | POV-Ray ÷ rt |")
-    print("|---|---:|---:|---:|---:|")
+    fl = med["floor"]
+    print(f"JVM floor (empty 512² PNG): {fl:.3f} s; median of {args.runs} interleaved runs\n")
+    print(f"| scene | size | rt (s) | POV-Ray (s) | POV-Ray ÷ rt | rt ÷ JVM floor |")
+    print("|---|---:|---:|---:|---:|---:|")
     for scene in ("3s", "3s-with-checks"):
         for size in (512, 2048):
             a, b = med[f"rt {scene} {size}²"], med[f"povray {scene} {size}²"]
-            print(f"| {scene} | {size}² | {a:.2f} | {b:.2f} | {b / a:.1f} |")
+            print(f"| {scene} | {size}² | {a:.2f} | {b:.2f} | {b / a:.2f} | {a / fl:.2f} |")
+
+
+def models(args):
+    """Real models, staged as a user would (Generate obj --stage: ground, key and fill light,
+    shadows, one mirror bounce), at 1024², rt against POV-Ray on the same scene translated by
+    rts2pov.py. Every OBJ in RT_MODELS (default ../shared/models) gets a row: nothing is tuned
+    to particular models."""
+    src = os.environ.get("RT_MODELS", shared("models"))
+    objs = sorted(f for f in os.listdir(src) if f.lower().endswith(".obj")) if os.path.isdir(src) else []
+    if not objs:
+        raise SystemExit(f"no OBJ models in {src} (set RT_MODELS)")
+    size, cmds, scenes = 1024, {}, {}
+    for obj in objs:
+        name = os.path.splitext(obj)[0]
+        rts = generate("staged-" + name, "obj", "--stage", os.path.join(src, obj))
+        pov = os.path.join(OUT, f"staged-{name}.pov")
+        if not os.path.exists(pov):
+            with open(pov, "wb") as f:
+                subprocess.run([sys.executable, os.path.join(ROOT, "bench", "povray", "rts2pov.py"), rts], stdout=f, check=True)
+        scenes[name] = rts
+        cmds[f"rt {name}"] = (RT + ["--size", f"{size}x{size}", "-o", os.path.join(OUT, f"staged-{name}-rt.png")], rts)
+        cmds[f"povray {name}"] = (povray_cmd(pov, os.path.join(OUT, f"staged-{name}-pov.png"), size), None)
+    med = medians(cmds, args.runs)
+    print(f"Staged models at {size}², whole process, median of {args.runs} interleaved runs\n")
+    print("| model | triangles | rt (s) | POV-Ray (s) | POV-Ray ÷ rt | rt read / BVH / render (ms) | M rays/s |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for name, rts in scenes.items():
+        f = stats(rts, ["--size", f"{size}x{size}"])
+        a, b = med[f"rt {name}"], med[f"povray {name}"]
+        print(f"| {name} | {f['stored']} | {a:.2f} | {b:.2f} | {b / a:.2f} | {f['read']:.0f} / {f['bvh']:.0f} / {f['render']:.0f} | {f['mrays']:.2f} |")
+        sys.stdout.flush()
 
 
 def scaling(args):
@@ -157,9 +209,9 @@ def scaling(args):
 
 if __name__ == "__main__":
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["suite", "povray", "scaling", "xmx"])
+    p.add_argument("what", choices=["suite", "povray", "models", "scaling", "xmx"])
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--quick", action="store_true", help="leave out the 10^6-triangle and instanced scenes")
     a = p.parse_args()
     os.makedirs(OUT, exist_ok=True)
-    {"suite": suite, "povray": povray, "scaling": scaling, "xmx": xmx}[a.what](a)
+    {"suite": suite, "povray": povray, "models": models, "scaling": scaling, "xmx": xmx}[a.what](a)
