@@ -196,7 +196,6 @@ public final class Main implements Callable<Integer> {
      */
     int render(List<Path> scene, Path target, RenderOptions options, String prefix) throws IOException {
         long start = System.nanoTime();
-        WarmUp warm = !window && WarmUp.inputBytes(scene) >= WarmUp.MIN_INPUT_BYTES ? WarmUp.startIfUseful(options) : null;
         ReadResult read;
         try (SourceInput in = input(scene)) {
             read = SceneReader.read(in);
@@ -226,7 +225,6 @@ public final class Main implements Callable<Integer> {
         int lines = read.lines();
         read = null; // the renderer keeps what it needs: let the scene model go before the BVH build
         renderer.prepare();
-        if (warm != null) warm.stop();
         long renderStart = System.nanoTime();
         Image image;
         if (Terminal.isTerminal(2)) {
