@@ -40,6 +40,7 @@ final class Batch {
             err.println("rt: cannot make the output folder " + dir + ": " + e);
             return ExitCode.IO;
         }
+        CompilerChoice.forBatch(options);
         if (scenes.size() > 1) WarmUp.run(options);
         int worst = ExitCode.OK;
         List<String> failed = new ArrayList<>();

@@ -219,6 +219,7 @@ public final class Main implements Callable<Integer> {
             windowInput = null;
             return w == null ? ExitCode.IO : awaitClosed(w);
         }
+        CompilerChoice.forRender(options, read.scene());
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         rt.scene.Camera camera = read.scene().camera();

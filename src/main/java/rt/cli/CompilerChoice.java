@@ -1,0 +1,97 @@
+package rt.cli;
+
+import java.lang.reflect.Method;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import rt.render.RenderOptions;
+import rt.scene.Scene;
+
+/**
+ * Which of the JVM's two compilers makes rt's code for a short render: C1 alone when the
+ * render is small, C1 then C2 (the JVM's default) when it is long.
+ *
+ * <p>Why: on two cores, a render of a few million rays is over before C2 has paid for
+ * itself. C2 compiles {@code Tracer.shade} and the intersector's loops for a second or more
+ * of one core's time, and that core is one of the two the render threads need. Its code is
+ * about 1.5 times as fast per ray as C1's, so it wins only on long renders. Measured on
+ * 3s-with-checks (6 lights, shadows, 4 bounces; CPU seconds, whole process, 3 interleaved
+ * runs at load 6–8): at 512² C1 alone 1.0 against 1.5–1.9; at 2048² 14–20 against 9.4; the
+ * staged bunny at 1024² 3.1–4.2 against 4.1–5.4; the nine course scenes in one batch
+ * 2.6–3.4 against 3.3–4.7. The crossover is near 6·10⁶ rays; {@link #C1_RAY_LIMIT} sits below it.
+ *
+ * <p>How: a jar cannot give its JVM flags, but the JVM's {@code Compiler.directives_add}
+ * diagnostic command (what {@code jcmd PID Compiler.directives_add FILE} sends) can tell it,
+ * at run time, not to give rt's methods to C2; they are then compiled by C1 with full
+ * optimisation. The command is reached through the JDK's own implementation class, opened to
+ * rt by the jar's {@code Add-Opens} manifest entry. Where that fails (another JDK, rt on a
+ * class path without the entry) nothing changes but speed. Neither compiler changes a
+ * result: Java's floating point is the same in the interpreter, C1 and C2.
+ */
+final class CompilerChoice {
+    /** Renders estimated at up to this many rays keep rt's code to C1. */
+    static final double C1_RAY_LIMIT = 4e6;
+
+    /** For a batch, before any scene is read: the lights per scene assumed. */
+    private static final int TYPICAL_SHADOW_LIGHTS = 3;
+
+    private static boolean decided;
+
+    private CompilerChoice() {}
+
+    /**
+     * Rays a render will trace, roughly: a primary ray per sample, and a shadow ray per light
+     * at each when shadows are on (mirror rays, which depend on what the rays hit, left out).
+     */
+    static double estimatedRays(RenderOptions options, int shadowLights) {
+        return (double) options.width() * options.height() * options.samples() * (1 + shadowLights);
+    }
+
+    static int shadowLights(Scene scene) {
+        return scene.settings().shadows() ? scene.lights().size() : 0;
+    }
+
+    /** For one scene about to be rendered. */
+    static void forRender(RenderOptions options, Scene scene) {
+        choose(estimatedRays(options, shadowLights(scene)));
+    }
+
+    /** For a batch: the options are all that is known; every scene shares the choice. */
+    static void forBatch(RenderOptions options) {
+        choose(estimatedRays(options, TYPICAL_SHADOW_LIGHTS));
+    }
+
+    /** The first choice holds for the process: code C1 has compiled finally stays C1's. */
+    static synchronized void choose(double rays) {
+        if (decided) return;
+        decided = true;
+        if (rays <= C1_RAY_LIMIT) keepToC1("rt/*.*");
+    }
+
+    /** Tells the JVM to compile methods matching {@code pattern} with C1 only; false where it cannot. */
+    static boolean keepToC1(String pattern) {
+        Path directive = null;
+        try {
+            directive = Files.createTempFile("rt-c1-", ".json");
+            Files.writeString(directive, "[{ match: \"" + pattern + "\", c2: { Exclude: true } }]", StandardCharsets.US_ASCII);
+            Class.forName("com.sun.management.internal.PlatformMBeanProviderImpl"); // loads the command's native library
+            Class<?> impl = Class.forName("com.sun.management.internal.DiagnosticCommandImpl");
+            Method get = impl.getDeclaredMethod("getDiagnosticCommandMBean");
+            get.setAccessible(true);
+            Method execute = impl.getDeclaredMethod("executeDiagnosticCommand", String.class);
+            execute.setAccessible(true);
+            Object answer = execute.invoke(get.invoke(null), "Compiler.directives_add " + directive);
+            return String.valueOf(answer).contains("1 compiler directives added");
+        } catch (Exception | LinkageError e) {
+            return false;
+        } finally {
+            if (directive != null) {
+                try {
+                    Files.deleteIfExists(directive); // the JVM has parsed it
+                } catch (java.io.IOException ignored) {
+                    // a temporary file left behind is harmless
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,60 @@
+package rt.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import rt.render.Mode;
+import rt.render.RenderOptions;
+
+/** The choice of compiler for short renders: taken where the jar's manifest opens the way, and changing no byte. */
+class CompilerChoiceTest {
+    /** A -XX:+PrintCompilation line of a compile at level 4 (C2) of a method of rt's: time, id, flags, level, name. */
+    static final String C2_COMPILED_RT = "(?m)^\\s*\\d+\\s+\\d+\\s+[%sbn! ]*4\\s+rt\\.";
+
+    @TempDir Path tmp;
+
+    @Test
+    void estimatesAPrimaryRayPerSampleAndAShadowRayPerLight() {
+        RenderOptions o = new RenderOptions(512, 256, 4, Mode.REFERENCE, 2);
+        assertThat(CompilerChoice.estimatedRays(o, 0)).isCloseTo(512.0 * 256 * 4, within(0.0));
+        assertThat(CompilerChoice.estimatedRays(o, 6)).isCloseTo(512.0 * 256 * 4 * 7, within(0.0));
+        assertThat(CompilerChoice.estimatedRays(new RenderOptions(512, 512, 1, Mode.REFERENCE, 2), 6))
+                .as("a course scene at its own size is a short render").isLessThan(CompilerChoice.C1_RAY_LIMIT);
+        assertThat(CompilerChoice.estimatedRays(new RenderOptions(2048, 2048, 1, Mode.REFERENCE, 2), 6))
+                .as("the same at 2048² is not").isGreaterThan(CompilerChoice.C1_RAY_LIMIT);
+    }
+
+    /** rt in a JVM of its own, with the jar's Add-Opens (as {@code java -jar rt.jar} has it) or without; returns its standard output. */
+    static String run(boolean opened, Path scene, Path out) throws Exception {
+        List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-Djava.awt.headless=true", "-XX:+PrintCompilation"));
+        if (opened) cmd.add("--add-opens=jdk.management/com.sun.management.internal=ALL-UNNAMED");
+        cmd.addAll(List.of("-cp", System.getProperty("java.class.path"), "rt.cli.Main", "-o", out.toString(), scene.toString()));
+        Process p = new ProcessBuilder(cmd).redirectError(ProcessBuilder.Redirect.DISCARD).start();
+        String said = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertThat(p.waitFor(120, TimeUnit.SECONDS)).isTrue();
+        assertThat(p.exitValue()).isZero();
+        return said;
+    }
+
+    @Test
+    void aShortRenderKeepsRtToC1AndWritesTheSameBytesAsC2() throws Exception {
+        Path scene = Path.of("scenes/course/3s.rts");
+        Path c1 = tmp.resolve("c1.png"), c2 = tmp.resolve("c2.png");
+        String c1Log = run(true, scene, c1);
+        String c2Log = run(false, scene, c2);
+        assertThat(c1Log).as("the directive took: C2 declined rt's methods").contains("excluded by CompileCommand");
+        assertThat(c2Log).as("without the manifest's opening, the JVM's default").doesNotContain("excluded by CompileCommand")
+                .as("and C2 (level 4) compiled rt's code").containsPattern(C2_COMPILED_RT);
+        assertThat(c1Log).as("with it, C2 compiled none of rt's").doesNotContainPattern(C2_COMPILED_RT);
+        assertThat(Files.readAllBytes(c1)).as("C1 and C2 compute the same image").isEqualTo(Files.readAllBytes(c2));
+    }
+}
