@@ -1,6 +1,5 @@
 package rt.render;
 
-import java.util.Arrays;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import rt.scene.Camera;
@@ -41,6 +40,13 @@ final class AdaptiveSampler {
     private static final double SAMPLE_TOLERANCE = Renderer.PixelSampler.SAMPLE_TOLERANCE;
     /** Pixels a worker takes at a time from a round's work list. */
     private static final int CHUNK = 64;
+    /** Pixels a worker takes at a time in the passes that decide (and that write the bytes). */
+    private static final int BLOCK = 4096;
+    /** 4^−L, exact, for the levels a pixel can reach. */
+    private static final double[] INVERSE_SAMPLES = new double[16];
+    static {
+        for (int l = 0; l < 16; l++) INVERSE_SAMPLES[l] = 1.0 / (1L << (2 * l));
+    }
 
     private final Camera camera;
     private final int width, height, maxLevel, threads;
@@ -76,27 +82,18 @@ final class AdaptiveSampler {
     Image render(BooleanSupplier cancelled) {
         int n = width * height;
         int[] work = new int[n], next = new int[n], stamp = new int[n];
-        for (int p = 0; p < n; p++) work[p] = p;
-        if (!runRound(work, n, true, cancelled)) return null;
-        int count = n;
-        for (int round = 1; (count = nextRound(work, count, next, stamp, round)) > 0; round++) {
+        if (!runRound(null, n, cancelled)) return null;
+        // round 1 asks every pixel; each later round, the neighbourhoods of the pixels the last one refined
+        for (int round = 1, count; (count = nextRound(next, stamp, round, cancelled)) != 0; round++) {
+            if (count < 0) return null;
             int[] t = work;
             work = next;
             next = t;
-            if (!runRound(work, count, false, cancelled)) return null;
-        }
-        Renderer.PixelSampler settler = new Renderer.PixelSampler(camera, width, height, 1, tracers[0]);
-        double[] cell = new double[2];
-        for (int p = 0; p < n; p++) {
-            if (!unsettled(p)) continue;
-            if (cancelled.getAsBoolean()) return null;
-            retrace(p, settler, cell);
+            if (!runRound(work, count, cancelled)) return null;
+            markNeighbours(work, count, stamp, round + 1);
         }
         int[] rgb = new int[n];
-        for (int p = 0; p < n; p++) {
-            double inv = 1.0 / (1L << (2 * level[p]));
-            rgb[p] = (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
-        }
+        if (!finish(rgb, cancelled)) return null;
         return new Image(width, height, rgb);
     }
 
@@ -111,24 +108,42 @@ final class AdaptiveSampler {
     private static int level(double levels) { return (int) (levels + 0.5); }
 
     /**
-     * Fills {@code next} with the pixels to refine in this round, in raster order, and returns
-     * how many. Only the pixels of the last round and their neighbours can have changed their
-     * minds, so only they are asked ({@code stamp} marks those already asked this round).
+     * Stamps with {@code round} the 3×3 neighbourhood of each pixel the last round refined:
+     * only those pixels can have changed their minds, so only they are asked in that round.
      */
-    private int nextRound(int[] last, int lastCount, int[] next, int[] stamp, int round) {
-        int count = 0;
-        for (int k = 0; k < lastCount; k++) {
+    private void markNeighbours(int[] last, int count, int[] stamp, int round) {
+        for (int k = 0; k < count; k++) {
             int p = last[k], x = p % width, y = p / width;
             for (int qy = Math.max(0, y - 1); qy <= Math.min(height - 1, y + 1); qy++) {
-                for (int qx = Math.max(0, x - 1); qx <= Math.min(width - 1, x + 1); qx++) {
-                    int q = qy * width + qx;
-                    if (stamp[q] == round) continue;
-                    stamp[q] = round;
-                    if (wantsMore(q, qx, qy)) next[count++] = q;
-                }
+                for (int qx = Math.max(0, x - 1); qx <= Math.min(width - 1, x + 1); qx++) stamp[qy * width + qx] = round;
             }
         }
-        Arrays.sort(next, 0, count);
+    }
+
+    /**
+     * Fills {@code next} with the pixels to refine in this round, in raster order, and returns
+     * how many (−1 if cancelled): of the pixels stamped for the round (every pixel in round 1),
+     * those that want their next level. The decisions read only the finished round's data, so
+     * blocks of the image are decided in parallel, each into its own stretch of {@code next},
+     * and the stretches are then moved together in block order.
+     */
+    private int nextRound(int[] next, int[] stamp, int round, BooleanSupplier cancelled) {
+        int blocks = (width * height + BLOCK - 1) / BLOCK;
+        int[] found = new int[blocks];
+        if (!inBlocks(new Block() {
+            @Override void run(int worker, int b, int from, int to) {
+                int c = from;
+                for (int p = from; p < to; p++) {
+                    if ((round == 1 || stamp[p] == round) && wantsMore(p, p % width, p / width)) next[c++] = p;
+                }
+                found[b] = c - from;
+            }
+        }, cancelled)) return -1;
+        int count = 0;
+        for (int b = 0; b < blocks; b++) {
+            System.arraycopy(next, b * BLOCK, next, count, found[b]);
+            count += found[b];
+        }
         return count;
     }
 
@@ -136,7 +151,28 @@ final class AdaptiveSampler {
     private boolean wantsMore(int p, int x, int y) {
         int l = level[p];
         if (l >= maxLevel) return false;
-        return l == 0 ? contrast(x, y) > threshold : standardError(p) > threshold || (l == 1 && contrast(x, y) > threshold);
+        return l == 0 ? contrasted(p, x, y) : standardError(p) > threshold || (l == 1 && contrasted(p, x, y));
+    }
+
+    /**
+     * Whether the {@link #contrast} of pixel p = (x, y) exceeds the threshold: the same test,
+     * stopping at the first line that exceeds it, and for a pixel off the image's border without
+     * the border checks (the one test every pixel takes after the first pass).
+     */
+    private boolean contrasted(int p, int x, int y) {
+        if (x == 0 || y == 0 || x == width - 1 || y == height - 1) return contrast(x, y) > threshold;
+        int w = width;
+        return exceeds(p, p - 1, p + 1) || exceeds(p, p - w, p + w) || exceeds(p, p - w - 1, p + w + 1)
+                || exceeds(p, p + w - 1, p - w + 1);
+    }
+
+    /** Whether |c_p − (c_a + c_b)/2| exceeds the threshold in some channel, as {@link #contrast} computes it. */
+    private boolean exceeds(int p, int a, int b) {
+        double ip = INVERSE_SAMPLES[level[p]], ia = INVERSE_SAMPLES[level[a]], ib = INVERSE_SAMPLES[level[b]];
+        for (int c = 0; c < 3; c++) {
+            if (Math.abs(sum[3 * p + c] * ip - (sum[3 * a + c] * ia + sum[3 * b + c] * ib) / 2) > threshold) return true;
+        }
+        return false;
     }
 
     /**
@@ -162,7 +198,8 @@ final class AdaptiveSampler {
 
     private int index(int x, int y) { return x < 0 || y < 0 || x >= width || y >= height ? -1 : y * width + x; }
 
-    private double mean(int p, int c) { return sum[3 * p + c] / (1L << (2 * level[p])); }
+    /** Σc·4^−L: the same double as Σc / 4^L (a power of two), without a division. */
+    private double mean(int p, int c) { return sum[3 * p + c] * INVERSE_SAMPLES[level[p]]; }
 
     /**
      * Estimated error of the pixel's mean, in levels: the largest channel's iid standard error
@@ -180,19 +217,71 @@ final class AdaptiveSampler {
     }
 
     /**
-     * Takes every pixel of {@code work[0..count)} to its next level (or, in the first pass,
-     * casts its pixel-point ray), on the worker threads; false if cancelled.
+     * Takes every pixel of {@code work[0..count)} to its next level, or, with {@code work}
+     * null (the first pass), casts the reference ray through every pixel point, exactly as
+     * uniform 1 spp does; on the worker threads, false if cancelled. The first pass takes its
+     * chunks in a scattered order, as the uniform renderer takes its tiles, so the code the
+     * JIT compiles from the first rays' profile has seen hits, not only sky.
      */
-    private boolean runRound(int[] work, int count, boolean first, BooleanSupplier cancelled) {
+    private boolean runRound(int[] work, int count, BooleanSupplier cancelled) {
         AtomicInteger next = new AtomicInteger();
-        int workers = Math.max(1, Math.min(threads, (count + CHUNK - 1) / CHUNK));
-        Runnable[] jobs = new Runnable[workers];
-        for (int w = 0; w < workers; w++) {
+        int chunks = (count + CHUNK - 1) / CHUNK, stride = work == null ? Renderer.scatterStride(chunks) : 1;
+        Runnable[] jobs = new Runnable[Math.max(1, Math.min(threads, chunks))];
+        for (int w = 0; w < jobs.length; w++) {
             Renderer.PixelSampler sampler = new Renderer.PixelSampler(camera, width, height, 1, tracers[w]);
-            jobs[w] = () -> {
+            jobs[w] = new Runnable() {
+                @Override public void run() {
+                    double[] cell = new double[2];
+                    for (int k; (k = next.getAndIncrement()) < chunks && !cancelled.getAsBoolean(); ) {
+                        int from = (int) ((long) k * stride % chunks) * CHUNK, to = Math.min(count, from + CHUNK);
+                        for (int i = from; i < to; i++) {
+                            if (work == null) add(i, sampler, i % width, i / width, SAMPLE_TOLERANCE);
+                            else refine(work[i], sampler, cell);
+                        }
+                    }
+                }
+            };
+        }
+        if (!Workers.run(jobs, "rt-adaptive-")) return false;
+        return !cancelled.getAsBoolean();
+    }
+
+    /**
+     * The last pass, over blocks in parallel: traces again the few pixels whose mean could
+     * still round either way ({@link #retrace}), and writes every pixel's bytes.
+     */
+    private boolean finish(int[] rgb, BooleanSupplier cancelled) {
+        Renderer.PixelSampler[] samplers = new Renderer.PixelSampler[threads];
+        for (int w = 0; w < threads; w++) samplers[w] = new Renderer.PixelSampler(camera, width, height, 1, tracers[w]);
+        return inBlocks(new Block() {
+            @Override void run(int worker, int b, int from, int to) {
                 double[] cell = new double[2];
-                for (int i; (i = next.getAndAdd(CHUNK)) < count && !cancelled.getAsBoolean(); ) {
-                    for (int k = i; k < Math.min(count, i + CHUNK); k++) refine(work[k], first, sampler, cell);
+                for (int p = from; p < to; p++) {
+                    if (unsettled(p)) retrace(p, samplers[worker], cell);
+                    double inv = INVERSE_SAMPLES[level[p]];
+                    rgb[p] = (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
+                }
+            }
+        }, cancelled);
+    }
+
+    /** Work on the pixels [from, to) of block b, by worker {@code worker}, which alone uses {@code tracers[worker]}. */
+    private abstract static class Block {
+        abstract void run(int worker, int b, int from, int to);
+    }
+
+    /** Runs {@code task} over every block of {@link #BLOCK} pixels, the blocks handed out to the threads; false if cancelled. */
+    private boolean inBlocks(Block task, BooleanSupplier cancelled) {
+        int n = width * height, blocks = (n + BLOCK - 1) / BLOCK;
+        AtomicInteger next = new AtomicInteger();
+        Runnable[] jobs = new Runnable[Math.max(1, Math.min(threads, blocks))];
+        for (int w = 0; w < jobs.length; w++) {
+            int worker = w;
+            jobs[w] = new Runnable() {
+                @Override public void run() {
+                    for (int b; (b = next.getAndIncrement()) < blocks && !cancelled.getAsBoolean(); ) {
+                        task.run(worker, b, b * BLOCK, Math.min(n, (b + 1) * BLOCK));
+                    }
                 }
             };
         }
@@ -225,13 +314,9 @@ final class AdaptiveSampler {
         }
     }
 
-    /** Adds the samples that take pixel p from its level L to L+1, or in the first pass its level-0 sample. */
-    private void refine(int p, boolean first, Renderer.PixelSampler sampler, double[] cell) {
+    /** Adds the samples that take pixel p from its level L to L+1. */
+    private void refine(int p, Renderer.PixelSampler sampler, double[] cell) {
         int x = p % width, y = p / width;
-        if (first) {
-            add(p, sampler, x, y, SAMPLE_TOLERANCE); // the reference ray, exactly as uniform 1 spp casts it
-            return;
-        }
         int l = level[p] + 1, side = 1 << l;
         for (int j = 0; j < side; j++) {
             for (int i = 0; i < side; i++) {
