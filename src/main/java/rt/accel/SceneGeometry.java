@@ -304,6 +304,18 @@ public final class SceneGeometry {
      * model, reached through {@link #original}.
      */
     static final class Mesh {
+        /**
+         * Meshes of at least this many triangles collect the garbage of their BVH build (the
+         * boxes, 24 bytes per triangle, and a second builder's nodes, about 10) before making
+         * their own arrays, which then take that memory over. Without it a process reading a
+         * million triangles never collects at all (the JVM's initial heap, 1/64 of the
+         * machine's memory, holds it all), so every byte ever allocated stays resident:
+         * 141 bytes per triangle above an empty scene's run instead of 118. The full
+         * collection of what is by then a few large arrays takes about 25 ms; below this
+         * size the garbage is too small to be worth it.
+         */
+        static final int COLLECT_AFTER_BUILD = 1 << 18;
+
         /** x y z per mesh vertex; its normal (the vertex's direction) is at the same place in {@link #normals}. */
         final double[] positions, normals;
         /** Per triangle, the offsets of its three corners in {@link #positions} (3 × mesh vertex). */
@@ -323,19 +335,8 @@ public final class SceneGeometry {
             this.vertices = v;
             this.source = t;
             this.count = t.count();
-            if (count >= treeAt) {
-                float[] bounds = new float[6 * count];
-                for (int i = 0; i < count; i++) {
-                    int a = t.corner(i, 0), b = t.corner(i, 1), c = t.corner(i, 2);
-                    for (int k = 0; k < 3; k++) {
-                        double x = v.component(a, k), y = v.component(b, k), z = v.component(c, k);
-                        BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
-                    }
-                }
-                tree = BvhTree.build(bounds, count);
-            } else {
-                tree = null;
-            }
+            tree = count >= treeAt ? tree(v, t) : null;
+            if (tree != null && count >= COLLECT_AFTER_BUILD) System.gc();
             // renumber the vertices in the order the (reordered) triangles first use them
             corners = new int[3 * count];
             int[] used = new int[Math.min(3 * count, v.count())];
@@ -366,6 +367,20 @@ public final class SceneGeometry {
                     box[3 + k] = Math.max(box[3 + k], x);
                 }
             }
+        }
+
+        /** The BVH over t's triangles; the boxes it is built from are garbage on return. */
+        private static BvhTree tree(Vertices v, Triangles t) {
+            int count = t.count();
+            float[] bounds = new float[6 * count];
+            for (int i = 0; i < count; i++) {
+                int a = t.corner(i, 0), b = t.corner(i, 1), c = t.corner(i, 2);
+                for (int k = 0; k < 3; k++) {
+                    double x = v.component(a, k), y = v.component(b, k), z = v.component(c, k);
+                    BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
+                }
+            }
+            return BvhTree.build(bounds, count);
         }
 
         /** The index in {@link #source} of triangle i. */
