@@ -58,6 +58,8 @@ final class AdaptiveSampler {
     private final double[] sum, sumSq, spread;
     /** Per pixel: the level L (4^L samples taken). */
     private final byte[] level;
+    private final SceneData data;
+    /** Per worker, made by the worker's own thread on first use (see {@link #tracer}). */
     private final Tracer[] tracers;
 
     AdaptiveSampler(SceneData data, Camera camera, int width, int height, int maxSamples, double threshold, int threads) {
@@ -74,8 +76,8 @@ final class AdaptiveSampler {
         sumSq = new double[3 * n];
         spread = new double[3 * n];
         level = new byte[n];
+        this.data = data;
         tracers = new Tracer[this.threads];
-        for (int t = 0; t < this.threads; t++) tracers[t] = new Tracer(data);
     }
 
     /** Renders the image, or returns null if {@code cancelled} turned true first. */
@@ -100,7 +102,7 @@ final class AdaptiveSampler {
     /** The rays cast so far. */
     RayStats stats() {
         RayStats s = new RayStats(0, 0, 0);
-        for (Tracer t : tracers) s = s.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
+        for (Tracer t : tracers) if (t != null) s = s.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
         return s;
     }
 
@@ -228,9 +230,10 @@ final class AdaptiveSampler {
         int chunks = (count + CHUNK - 1) / CHUNK, stride = work == null ? Renderer.scatterStride(chunks) : 1;
         Runnable[] jobs = new Runnable[Math.max(1, Math.min(threads, chunks))];
         for (int w = 0; w < jobs.length; w++) {
-            Renderer.PixelSampler sampler = new Renderer.PixelSampler(camera, width, height, 1, tracers[w]);
+            int worker = w;
             jobs[w] = new Runnable() {
                 @Override public void run() {
+                    Renderer.PixelSampler sampler = sampler(worker);
                     double[] cell = new double[2];
                     for (int k; (k = next.getAndIncrement()) < chunks && !cancelled.getAsBoolean(); ) {
                         int from = (int) ((long) k * stride % chunks) * CHUNK, to = Math.min(count, from + CHUNK);
@@ -251,18 +254,27 @@ final class AdaptiveSampler {
      * still round either way ({@link #retrace}), and writes every pixel's bytes.
      */
     private boolean finish(int[] rgb, BooleanSupplier cancelled) {
-        Renderer.PixelSampler[] samplers = new Renderer.PixelSampler[threads];
-        for (int w = 0; w < threads; w++) samplers[w] = new Renderer.PixelSampler(camera, width, height, 1, tracers[w]);
         return inBlocks(new Block() {
             @Override void run(int worker, int b, int from, int to) {
                 double[] cell = new double[2];
+                Renderer.PixelSampler sampler = null;
                 for (int p = from; p < to; p++) {
-                    if (unsettled(p)) retrace(p, samplers[worker], cell);
+                    if (unsettled(p)) retrace(p, sampler != null ? sampler : (sampler = sampler(worker)), cell);
                     double inv = INVERSE_SAMPLES[level[p]];
                     rgb[p] = (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
                 }
             }
         }, cancelled);
+    }
+
+    /**
+     * A sampler on worker w's tracer. The tracer is made by the worker's thread the first
+     * time, as the uniform renderer's are, so that the fields it writes for every ray lie
+     * in that thread's allocation buffer, not in a cache line beside another worker's.
+     */
+    private Renderer.PixelSampler sampler(int w) {
+        if (tracers[w] == null) tracers[w] = new Tracer(data);
+        return new Renderer.PixelSampler(camera, width, height, 1, tracers[w]);
     }
 
     /** Work on the pixels [from, to) of block b, by worker {@code worker}, which alone uses {@code tracers[worker]}. */
