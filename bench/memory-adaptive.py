@@ -8,6 +8,7 @@ JAR defaults to target/rt.jar (build it first: mvn -q -B package -DskipTests); g
 (e.g. main's jar and yours) to compare them in one run. The runs of every jar and command
 are interleaved round by round, so load from other users of the machine falls on all alike;
 each figure is the median of N runs (default 5), and ratios are taken within one jar's runs.
+CPU is user + system time of the process (all its threads, the JIT's included).
 
 memory: `/usr/bin/time -f %M` (peak resident set, KB) and wall time of `java -jar JAR <
 scene > /dev/null` for the tessellated sphere of `rt.tools.Generate sphere 1000000`
@@ -33,23 +34,24 @@ def scene_3s():
 
 
 def run(cmd, stdin=None):
-    """Runs cmd under /usr/bin/time; returns its peak RSS in KB."""
+    """Runs cmd under /usr/bin/time; returns its peak RSS in KB and its CPU time (user + system) in s."""
     with open(stdin or os.devnull, "rb") as i:
-        r = subprocess.run(["/usr/bin/time", "-f", "%M"] + cmd, stdin=i, stdout=subprocess.DEVNULL,
+        r = subprocess.run(["/usr/bin/time", "-f", "%M %U %S"] + cmd, stdin=i, stdout=subprocess.DEVNULL,
                            stderr=subprocess.PIPE, text=True)
     if r.returncode != 0:
         raise SystemExit(f"failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr}")
-    return int(r.stderr.strip().splitlines()[-1])
+    kb, user, system = r.stderr.strip().splitlines()[-1].split()
+    return int(kb), float(user) + float(system)
 
 
 def interleaved(commands, runs):
-    """commands: key -> (argv, stdin). Returns key -> list of (rss KB, wall s)."""
+    """commands: key -> (argv, stdin). Returns key -> list of (rss KB, wall s, CPU s)."""
     out = {k: [] for k in commands}
     for _ in range(runs):
         for k, (cmd, stdin) in commands.items():
             start = time.perf_counter()
-            kb = run(cmd, stdin)
-            out[k].append((kb, time.perf_counter() - start))
+            kb, cpu = run(cmd, stdin)
+            out[k].append((kb, time.perf_counter() - start, cpu))
     return out
 
 
@@ -80,13 +82,14 @@ def memory(jars, runs):
         cmds[(j, "empty")] = (["java", "-jar", j], empty)
         cmds[(j, "sphere")] = (["java", "-jar", j], sphere)
     res = interleaved(cmds, runs)
-    print(f"| jar | empty scene: peak RSS (MB) | 10^6 triangles: peak RSS (MB) | above empty, bytes/triangle | whole process (s) | empty scene (s) |")
+    print("| jar | empty scene: peak RSS (MB) | 10^6 triangles: peak RSS (MB) | above empty, bytes/triangle "
+          "| 10^6 triangles: wall / CPU (s) | empty scene: wall / CPU (s) |")
     print("|---|---:|---:|---:|---:|---:|")
     for j in jars:
         e, s = res[(j, "empty")], res[(j, "sphere")]
         ek, sk = med(x[0] for x in e), med(x[0] for x in s)
         print(f"| {name(j)} | {ek / 1024:.1f} | {sk / 1024:.1f} | {(sk - ek) * 1024 / triangles:.0f} "
-              f"| {med(x[1] for x in s):.2f} | {med(x[1] for x in e):.2f} |")
+              f"| {med(x[1] for x in s):.2f} / {med(x[2] for x in s):.2f} | {med(x[1] for x in e):.2f} / {med(x[2] for x in e):.2f} |")
     print(f"\n({triangles} triangles; median of {runs} interleaved runs; load average "
           f"{' '.join(open('/proc/loadavg').read().split()[:3])} at the end)")
 
@@ -117,13 +120,16 @@ def adaptive(jars, runs):
         for mode, args in (("u16", ["--spp", "16"]), ("a16", ["--adaptive", "--spp", "16"])):
             cmds[(j, mode)] = (["java", "-jar", j] + args + ["-o", os.path.join(OUT, f"3s-{mode}-{i}.png"), scene], None)
     res = interleaved(cmds, runs)
-    print("| jar | `--spp 16` (s) | `--adaptive --spp 16` (s) | time ratio | RMSE `--spp 16` | RMSE adaptive | RMSE ratio |")
+    print("| jar | `--spp 16` wall / CPU (s) | `--adaptive --spp 16` wall / CPU (s) | ratio wall / CPU "
+          "| RMSE `--spp 16` | RMSE adaptive | RMSE ratio |")
     print("|---|---:|---:|---:|---:|---:|---:|")
     for i, j in enumerate(jars):
         u, a = med(x[1] for x in res[(j, "u16")]), med(x[1] for x in res[(j, "a16")])
+        uc, ac = med(x[2] for x in res[(j, "u16")]), med(x[2] for x in res[(j, "a16")])
         ru = rmse(truth, os.path.join(OUT, f"3s-u16-{i}.png"))
         ra = rmse(truth, os.path.join(OUT, f"3s-a16-{i}.png"))
-        print(f"| {name(j)} | {u:.2f} | {a:.2f} | {a / u:.2f} | {ru:.3f} | {ra:.3f} | {ra / ru:.3f} |")
+        print(f"| {name(j)} | {u:.2f} / {uc:.2f} | {a:.2f} / {ac:.2f} | {a / u:.2f} / {ac / uc:.2f} "
+              f"| {ru:.3f} | {ra:.3f} | {ra / ru:.3f} |")
     print(f"\n(3s at 512x512; median of {runs} interleaved runs; truth: --spp 256; load average "
           f"{' '.join(open('/proc/loadavg').read().split()[:3])} at the end)")
 
@@ -133,7 +139,7 @@ def main():
     ap.add_argument("what", choices=["memory", "adaptive"])
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("jars", nargs="*")
-    a = ap.parse_args()
+    a = ap.parse_intermixed_args()
     jars = [os.path.abspath(j) for j in a.jars] or [os.path.join(ROOT, "target", "rt.jar")]
     (memory if a.what == "memory" else adaptive)(jars, a.runs)
 
