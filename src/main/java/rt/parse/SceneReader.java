@@ -220,7 +220,7 @@ public final class SceneReader {
         double[] v = numbers(line, type, 3);
         if (v == null) return;
         Vec3 c = colour(line, type, v);
-        material = which == 0 ? material.withAmbient(c) : material.withDiffuse(c);
+        material = which == 0 ? material.withAmbient(c, line) : material.withDiffuse(c, line);
     }
 
     private void specular(int line) {
@@ -233,7 +233,7 @@ public final class SceneReader {
             diagnostics.warning(line, "sm: exponent " + fmt(p) + " is outside [1, 128]; clamped to " + fmt(c));
             p = c;
         }
-        material = material.withSpecular(colour(line, "sm", v), p);
+        material = material.withSpecular(colour(line, "sm", v), p, line);
     }
 
     // ---- surfaces -------------------------------------------------------------------------

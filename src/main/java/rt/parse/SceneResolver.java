@@ -195,9 +195,9 @@ final class SceneResolver {
                     diagnostics.warning(ref.line(), "dl: light direction is zero (vertex " + ref.vertex() + "); left out");
                     continue;
                 }
-                out.add(new Light.Directional(d.normalized(), ref.intensity()));
+                out.add(new Light.Directional(d.normalized(), ref.intensity(), ref.line()));
             } else {
-                out.add(new Light.Point(vertices.position(ref.vertex()), ref.intensity()));
+                out.add(new Light.Point(vertices.position(ref.vertex()), ref.intensity(), ref.line()));
             }
         }
         return out;

@@ -139,9 +139,9 @@ class SceneReaderTest {
             Group g = read("vv 0 0 0 1 0 0", "am 0.1 0.2 0.3", "ss 0", "dm 0.4 0.5 0.6", "sm 0.7 0.8 0.9 12", "ss 0")
                     .scene().root();
             assertThat(g.surfaces().get(0).material())
-                    .isEqualTo(new Material(new Vec3(0.1, 0.2, 0.3), new Vec3(1, 1, 1), new Vec3(1, 1, 1), 64));
-            assertThat(g.surfaces().get(1).material())
-                    .isEqualTo(new Material(new Vec3(0.1, 0.2, 0.3), new Vec3(0.4, 0.5, 0.6), new Vec3(0.7, 0.8, 0.9), 12));
+                    .isEqualTo(new Material(new Vec3(0.1, 0.2, 0.3), new Vec3(1, 1, 1), new Vec3(1, 1, 1), 64, 2, 0, 0));
+            assertThat(g.surfaces().get(1).material()) // with the lines that set each part (0: the initial value)
+                    .isEqualTo(new Material(new Vec3(0.1, 0.2, 0.3), new Vec3(0.4, 0.5, 0.6), new Vec3(0.7, 0.8, 0.9), 12, 2, 4, 5));
         }
 
         @Test
@@ -246,8 +246,8 @@ class SceneReaderTest {
         @Test
         void lightsTakePositionOrUnitDirection() {
             ReadResult r = read("vv 1 2 3 0 0 -2", "pl 0 0.5", "dl 0 1.5", "vv 0 0 0 0 0 0", "dl 1 1");
-            assertThat(r.scene().lights()).containsExactly(new Light.Point(new Vec3(1, 2, 3), 0.5),
-                    new Light.Directional(new Vec3(0, 0, -1), 1));
+            assertThat(r.scene().lights()).containsExactly(new Light.Point(new Vec3(1, 2, 3), 0.5, 2),
+                    new Light.Directional(new Vec3(0, 0, -1), 1, 3));
             assertThat(messages(r)).containsExactly(
                     "rts:3: warning: dl: intensity 1.5 is outside [0, 1]; clamped to 1",
                     "rts:5: warning: dl: light direction is zero (vertex 1); left out");
