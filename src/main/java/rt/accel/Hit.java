@@ -19,4 +19,18 @@ public final class Hit {
     public int instance;
     /** Barycentric weights of a triangle's corners a, b, c. */
     public double wa, wb, wc;
+
+    /** A copy of this hit as it is now (the original is reused for the next ray). */
+    public Hit copy() {
+        Hit h = new Hit();
+        h.t = t;
+        h.kind = kind;
+        h.index = index;
+        h.inside = inside;
+        h.instance = instance;
+        h.wa = wa;
+        h.wb = wb;
+        h.wc = wc;
+        return h;
+    }
 }

@@ -63,6 +63,8 @@ public final class SceneGeometry {
     final double[] instanceToWorld, worldToInstance;
     final boolean[] instanceIdentity;
     private final long triangleCount;
+    /** Where each primitive came from, or null (the renderer's geometry records none). */
+    private final Provenance provenance;
 
     private SceneGeometry(Builder b) {
         sphereToUnit = Arrays.copyOf(b.sph, b.nSph * 12);
@@ -83,13 +85,22 @@ public final class SceneGeometry {
         long t = 0;
         for (int i = 0; i < instanceCount; i++) t += meshes[instanceMesh[i]].count;
         triangleCount = t;
+        provenance = b.provenance;
     }
 
-    public static SceneGeometry of(Scene scene) {
-        Builder b = new Builder(scene.vertices());
+    public static SceneGeometry of(Scene scene) { return build(scene, null); }
+
+    /** The same geometry, also recording where each primitive came from (for explaining pixels). */
+    public static SceneGeometry withProvenance(Scene scene) { return build(scene, new Provenance()); }
+
+    private static SceneGeometry build(Scene scene, Provenance provenance) {
+        Builder b = new Builder(scene.vertices(), provenance);
         b.add(scene.root(), Affine.IDENTITY);
         return new SceneGeometry(b);
     }
+
+    /** Where each primitive came from; null unless built {@link #withProvenance}. */
+    public Provenance provenance() { return provenance; }
 
     /** Fills sphereBall for sphere i: round when the world→unit linear part L has L·Lᵀ = s²·I (to 1e-12). */
     private void ball(int i) {
@@ -310,8 +321,14 @@ public final class SceneGeometry {
         double[] instToWorld = new double[48], worldToInst = new double[48];
         boolean[] instIdentity = new boolean[4];
         int nInst;
+        final Provenance provenance;
+        /** With provenance: the instances that place the group being added, innermost first. */
+        Provenance.Chain chain;
 
-        Builder(Vertices v) { this.v = v; }
+        Builder(Vertices v, Provenance provenance) {
+            this.v = v;
+            this.provenance = provenance;
+        }
 
         void add(Group g, Affine parent) {
             boolean top = parent.isIdentity();
@@ -330,7 +347,12 @@ public final class SceneGeometry {
                 Affine s = e.getKey();
                 instance(e.getValue(), top ? s : parent.times(s));
             }
-            for (Instance i : g.instances()) add(i.model(), top ? i.transform() : parent.times(i.transform()));
+            for (Instance i : g.instances()) {
+                Provenance.Chain outer = chain;
+                if (provenance != null) chain = new Provenance.Chain(i, outer);
+                add(i.model(), top ? i.transform() : parent.times(i.transform()));
+                chain = outer;
+            }
         }
 
         /** The meshes of model g, keyed by their CMT in the order first met. */
@@ -356,11 +378,13 @@ public final class SceneGeometry {
                 slot[0]++;
             }
             int[][] corners = new int[order.size()][], material = new int[order.size()][];
+            Triangle[][] sources = provenance == null ? null : new Triangle[order.size()][];
             for (int k = 0; k < order.size(); k++) {
                 int[] sl = slots.get(order.get(k));
                 sl[1] = k;
                 corners[k] = new int[3 * sl[0]];
                 material[k] = new int[sl[0]];
+                if (sources != null) sources[k] = new Triangle[sl[0]];
             }
             last = null;
             for (Surface s : g.surfaces()) {
@@ -374,11 +398,13 @@ public final class SceneGeometry {
                 corners[k][3 * i + 1] = t.b();
                 corners[k][3 * i + 2] = t.c();
                 material[k][i] = material(t.material());
+                if (sources != null) sources[k][i] = t;
             }
             Map<Affine, Integer> result = new java.util.LinkedHashMap<>();
             for (int k = 0; k < order.size(); k++) {
                 result.put(order.get(k), meshList.size());
                 meshList.add(new Mesh(v.sharedArray(), corners[k], material[k], corners[k].length / 3));
+                if (sources != null) provenance.meshTriangles.add(sources[k]);
             }
             meshesOf.put(g, result);
             return result;
@@ -398,6 +424,10 @@ public final class SceneGeometry {
             (identity ? toWorld : toWorld.inverse()).copyInto(worldToInst, 12 * nInst);
             instIdentity[nInst] = identity;
             instMesh[nInst++] = mesh;
+            if (provenance != null) {
+                provenance.instanceTriangles.add(provenance.meshTriangles.get(mesh));
+                provenance.instanceChains.add(chain);
+            }
         }
 
         int material(Material m) {
@@ -424,6 +454,10 @@ public final class SceneGeometry {
             }
             unitToWorld.inverse().copyInto(sph, 12 * nSph);
             sphMat[nSph++] = material(s.material());
+            if (provenance != null) {
+                provenance.spheres.add(s);
+                provenance.sphereChains.add(chain);
+            }
         }
 
         void plane(Plane p, Affine m) {
@@ -437,6 +471,10 @@ public final class SceneGeometry {
             put(pln, 6 * nPln, q);
             put(pln, 6 * nPln + 3, n);
             plnMat[nPln++] = material(p.material());
+            if (provenance != null) {
+                provenance.planes.add(p);
+                provenance.planeChains.add(chain);
+            }
         }
 
         static void put(double[] a, int o, Vec3 p) {
