@@ -75,11 +75,46 @@ final class AdaptiveSampler {
             if (!runRound(work, count, false, cancelled)) return null;
         }
         int[] rgb = new int[n];
-        for (int p = 0; p < n; p++) {
-            double inv = 1.0 / (1L << (2 * level[p]));
-            rgb[p] = (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
-        }
+        for (int p = 0; p < n; p++) rgb[p] = rgb(p);
         return new Image(width, height, rgb);
+    }
+
+    /** Pixel p's 0xRRGGBB: the mean of its samples. */
+    private int rgb(int p) {
+        double inv = 1.0 / (1L << (2 * level[p]));
+        return (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
+    }
+
+    /**
+     * After {@link #render}: pixel (x, y)'s final level and the measures the refinement
+     * tests read, as they stand at the end (where no pixel below the top level wants more);
+     * the standard error is NaN at level 0, where one sample has none.
+     */
+    PixelReplay.Adaptive decision(int x, int y) {
+        int p = y * width + x;
+        return new PixelReplay.Adaptive(level[p], maxLevel, contrast(x, y), level[p] == 0 ? Double.NaN : standardError(p), threshold);
+    }
+
+    /**
+     * After {@link #render}: casts pixel (x, y)'s samples again with {@code tracer}, level by
+     * level as the render cast them (the same positions, order and sums), and returns the
+     * 0xRRGGBB the render wrote there.
+     */
+    int replay(int x, int y, Tracer tracer) {
+        int p = y * width + x, top = level[p];
+        double[] kept = {sum[3 * p], sum[3 * p + 1], sum[3 * p + 2], sumSq[3 * p], sumSq[3 * p + 1], sumSq[3 * p + 2]};
+        for (int c = 0; c < 3; c++) sum[3 * p + c] = sumSq[3 * p + c] = 0;
+        level[p] = 0;
+        Renderer.PixelSampler sampler = new Renderer.PixelSampler(camera, width, height, 1, tracer);
+        double[] cell = new double[2];
+        refine(p, true, sampler, cell);
+        for (int l = 1; l <= top; l++) refine(p, false, sampler, cell);
+        for (int c = 0; c < 3; c++) {
+            if (sum[3 * p + c] != kept[c] || sumSq[3 * p + c] != kept[3 + c]) {
+                throw new IllegalStateException("pixel (" + x + ", " + y + "): the replay's samples differ from the render's");
+            }
+        }
+        return rgb(p);
     }
 
     /** The rays cast so far. */

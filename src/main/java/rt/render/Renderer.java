@@ -3,6 +3,7 @@ package rt.render;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import java.util.function.IntConsumer;
+import rt.accel.SceneGeometry;
 import rt.math.Vec3;
 import rt.scene.Camera;
 import rt.scene.Scene;
@@ -30,12 +31,33 @@ public final class Renderer {
     private final RenderOptions options;
     private volatile RayStats lastStats = new RayStats(0, 0, 0);
 
-    public Renderer(Scene scene, RenderOptions options) { this(scene, options, true); }
+    public Renderer(Scene scene, RenderOptions options) { this(scene, options, true, false); }
 
     /** {@code skipWork = false}: the brute-force path that tests compare the skips against. */
-    Renderer(Scene scene, RenderOptions options, boolean skipWork) {
-        this.data = new SceneData(scene, options.mode(), skipWork);
+    Renderer(Scene scene, RenderOptions options, boolean skipWork) { this(scene, options, skipWork, false); }
+
+    private Renderer(Scene scene, RenderOptions options, boolean skipWork, boolean provenance) {
+        this.data = new SceneData(scene, options.mode(), skipWork, provenance);
         this.options = options;
+    }
+
+    /**
+     * A renderer for explaining pixels ({@link #replay}): it renders the same bytes, and its
+     * {@link #geometry()} also records where each primitive came from.
+     */
+    public static Renderer explaining(Scene scene, RenderOptions options) {
+        return new Renderer(scene, options, true, true);
+    }
+
+    /** The geometry as rendered; its {@link SceneGeometry#provenance()} is null unless {@link #explaining}. */
+    public SceneGeometry geometry() { return data.geometry; }
+
+    /**
+     * Re-traces single pixels of a render with this camera, size and sample count (and this
+     * renderer's sampling strategy), reporting every step of their shading to a probe.
+     */
+    public PixelReplay replay(Camera camera, int width, int height, int samples) {
+        return new PixelReplay(data, options, camera, width, height, samples);
     }
 
     public RenderOptions options() { return options; }
@@ -219,6 +241,7 @@ public final class Renderer {
 
         /** The colour of the ray through image position (sx, sy), into {@link #colour}. */
         void sample(double sx, double sy) {
+            tracer.probeSample(sx, sy);
             double px = sx / width - 0.5;
             double py = -((double) height / width) * (sy / height - 0.5);
             tracer.tracePrimary(ex, ey, ez,

@@ -1,6 +1,6 @@
 package rt.render;
 
-import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import rt.accel.Bvh;
 import rt.accel.Intersector;
@@ -26,6 +26,8 @@ final class SceneData {
     /** Per light: the position of a point light, the unit direction towards a directional one. */
     final double[] lightVector;
     final double[] lightIntensity;
+    /** Per light: its index in the scene's list (lights of intensity 0 are left out here). */
+    final int[] lightSource;
     private long bvhBuildNanos;
     /**
      * True except in tests: false casts every ray the work-skipping rules avoid (shadow
@@ -34,11 +36,12 @@ final class SceneData {
      */
     final boolean skipWork;
 
-    SceneData(Scene scene, Mode mode) { this(scene, mode, true); }
+    SceneData(Scene scene, Mode mode) { this(scene, mode, true, false); }
 
-    SceneData(Scene scene, Mode mode, boolean skipWork) {
+    /** {@code provenance}: the geometry also records where each primitive came from (explaining pixels). */
+    SceneData(Scene scene, Mode mode, boolean skipWork, boolean provenance) {
         this.skipWork = skipWork;
-        geometry = SceneGeometry.of(scene);
+        geometry = provenance ? SceneGeometry.withProvenance(scene) : SceneGeometry.of(scene);
         Settings st = scene.settings();
         precise = mode == Mode.PRECISE;
         diffuse = st.diffuse();
@@ -46,14 +49,17 @@ final class SceneData {
         shadows = st.shadows();
         ambient = st.ambient();
         maxDepth = Math.min(st.mirrorDepth(), Renderer.MAX_MIRROR_DEPTH);
-        List<Light> lit = new ArrayList<>(); // a loop, not a stream: streams cost class loading at start-up
-        for (Light l : scene.lights()) if (l.intensity() > 0 || !skipWork) lit.add(l);
-        lightCount = lit.size();
+        List<Light> all = scene.lights();
+        int[] source = new int[all.size()];
+        int n = 0;
+        for (int k = 0; k < all.size(); k++) if (all.get(k).intensity() > 0 || !skipWork) source[n++] = k;
+        lightCount = n;
+        lightSource = Arrays.copyOf(source, n);
         lightIsPoint = new boolean[lightCount];
         lightVector = new double[3 * lightCount];
         lightIntensity = new double[lightCount];
         for (int i = 0; i < lightCount; i++) {
-            Light l = lit.get(i);
+            Light l = all.get(lightSource[i]);
             lightIntensity[i] = l.intensity();
             if (l instanceof Light.Point p) {
                 lightIsPoint[i] = true;

@@ -11,8 +11,13 @@ import rt.accel.SceneGeometry;
  * <pre>
  * colour = k_a·I + Σ_L [n·l > 0, unshadowed] (k_d·I_L·(n·l) + k_s·I_L·max(0, n·h)^p) + k_s·trace(r)
  * </pre>
+ *
+ * <p>The {@code probe…} methods are empty hooks at the steps of that computation, which
+ * {@link ProbedTracer} overrides to explain a pixel with the very arithmetic that renders
+ * it. While no subclass is loaded (any render that explains nothing), HotSpot's
+ * class-hierarchy analysis inlines them to nothing: the render pays no test per ray.
  */
-final class Tracer {
+class Tracer {
     /** A mirror branch whose weight (product of k_s so far) is below this cannot change a pixel. */
     static final double NEGLIGIBLE_WEIGHT = 1e-6;
     /** Shadow rays in reference mode ignore occluders this close (in segment parameter), as the course's solution did. */
@@ -26,8 +31,8 @@ final class Tracer {
      */
     static final double RELATIVE_OFFSET = 0x1p-40;
 
-    private final SceneData s;
-    private final Intersector isect;
+    final SceneData s;
+    final Intersector isect;
     private final Hit hit = new Hit();
     /** Scratch for {@link SceneGeometry#triangleNormals}: facet normal, then three corner normals. */
     private final double[] triangleNormals = new double[12];
@@ -49,9 +54,11 @@ final class Tracer {
     /** {@code fromSphere}: the sphere whose outside the ray leaves (it cannot meet it again), or −1. */
     private void trace(double ox, double oy, double oz, double dx, double dy, double dz,
             long depth, double weight, int fromSphere, double[] out) {
+        probeRay(depth, weight, ox, oy, oz, dx, dy, dz);
         isect.ignoreSphere(fromSphere);
         if (!isect.nearest(ox, oy, oz, dx, dy, dz, 0, Double.POSITIVE_INFINITY, hit)) {
             out[0] = out[1] = out[2] = 0;
+            probeColour(0, 0, 0, out);
             return;
         }
         final double t = hit.t;
@@ -137,6 +144,7 @@ final class Tracer {
         final double ambient = s.ambient;
         double r = m[mo] * ambient, gr = m[mo + 1] * ambient, b = m[mo + 2] * ambient;
         final double ksr = m[mo + 6], ksg = m[mo + 7], ksb = m[mo + 8];
+        probeHit(hit, x, y, z, gx, gy, gz, nx, ny, nz, outside, material, r, gr, b);
 
         if (s.lightCount > 0 && (s.diffuse || s.specular || !s.skipWork)) { // ambient only: no loop
             double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
@@ -161,6 +169,7 @@ final class Tracer {
                     lz = s.lightVector[lo + 2];
                 }
                 double nl = nx * lx + ny * ly + nz * lz;
+                probeLight(L, lx, ly, lz, nl);
                 boolean faces = nl > 0;
                 if (!faces && s.skipWork) continue; // n·l ≤ 0: no contribution, so no shadow ray
                 if ((s.shadows || !s.skipWork)
@@ -171,9 +180,11 @@ final class Tracer {
                 double intensity = s.lightIntensity[L];
                 if (s.diffuse) {
                     double k = intensity * nl;
-                    r += m[mo + 3] * k;
-                    gr += m[mo + 4] * k;
-                    b += m[mo + 5] * k;
+                    double cr = m[mo + 3] * k, cg = m[mo + 4] * k, cb = m[mo + 5] * k;
+                    r += cr;
+                    gr += cg;
+                    b += cb;
+                    probeDiffuse(cr, cg, cb);
                 }
                 if (s.specular) {
                     double hx = lx + vx, hy = ly + vy, hz = lz + vz;
@@ -181,9 +192,11 @@ final class Tracer {
                     double nh = hl == 0 ? 0 : (nx * hx + ny * hy + nz * hz) / hl;
                     if (nh > 0) {
                         double k = intensity * power(nh, m[mo + 9]);
-                        r += ksr * k;
-                        gr += ksg * k;
-                        b += ksb * k;
+                        double cr = ksr * k, cg = ksg * k, cb = ksb * k;
+                        r += cr;
+                        gr += cg;
+                        b += cb;
+                        probeSpecular(nh, cr, cg, cb);
                     }
                 }
             }
@@ -214,6 +227,7 @@ final class Tracer {
         out[0] = clamp(r);
         out[1] = clamp(gr);
         out[2] = clamp(b);
+        probeColour(r, gr, b, out);
     }
 
     private boolean shadowed(double x, double y, double z, double gx, double gy, double gz,
@@ -222,18 +236,56 @@ final class Tracer {
         if (!s.precise) {
             // the spec's reference rule: x + t(q − x), t in (0.001, 1); directional x + t·l, t > 0.001
             return point
-                    ? isect.occluded(x, y, z, tlx, tly, tlz, REFERENCE_SHADOW_EPSILON, 1)
-                    : isect.occluded(x, y, z, lx, ly, lz, REFERENCE_SHADOW_EPSILON, Double.POSITIVE_INFINITY);
+                    ? occluded(x, y, z, tlx, tly, tlz, REFERENCE_SHADOW_EPSILON, 1)
+                    : occluded(x, y, z, lx, ly, lz, REFERENCE_SHADOW_EPSILON, Double.POSITIVE_INFINITY);
         }
         // precise: start beyond the hit point's rounding error, on the light's side of the surface
         double side = gx * lx + gy * ly + gz * lz >= 0 ? offset : -offset;
         double sx = x + side * gx, sy = y + side * gy, sz = z + side * gz;
         if (point) {
             double qx = x + tlx, qy = y + tly, qz = z + tlz;
-            return isect.occluded(sx, sy, sz, qx - sx, qy - sy, qz - sz, 0, 1 - 1e-9);
+            return occluded(sx, sy, sz, qx - sx, qy - sy, qz - sz, 0, 1 - 1e-9);
         }
-        return isect.occluded(sx, sy, sz, lx, ly, lz, 0, Double.POSITIVE_INFINITY);
+        return occluded(sx, sy, sz, lx, ly, lz, 0, Double.POSITIVE_INFINITY);
     }
+
+    /** The shadow ray's query, o + t·d for t in (tMin, tMax): one place for the probe to see it. */
+    private boolean occluded(double ox, double oy, double oz, double dx, double dy, double dz, double tMin, double tMax) {
+        boolean blocked = isect.occluded(ox, oy, oz, dx, dy, dz, tMin, tMax);
+        probeShadowRay(ox, oy, oz, dx, dy, dz, tMin, tMax, blocked);
+        return blocked;
+    }
+
+    // ---- probe hooks: empty here; see ProbedTracer ------------------------------------------
+
+    /** A ray is traced: a camera ray at depth 0, a mirror ray below; {@code weight} is the product of k_s above it. */
+    void probeRay(long depth, double weight, double ox, double oy, double oz, double dx, double dy, double dz) {}
+
+    /**
+     * The ray met {@code hit} at point x with the geometric and shading normals g and n (turned
+     * to face the ray), from the outside or not, with this material; (r, g, b) = the ambient term.
+     */
+    void probeHit(Hit hit, double x, double y, double z, double gx, double gy, double gz, double nx, double ny, double nz,
+            boolean outside, int material, double r, double g, double b) {}
+
+    /** Light L (of {@link SceneData}) is towards the unit l from the hit point, with n·l = {@code nl}. */
+    void probeLight(int light, double lx, double ly, double lz, double nl) {}
+
+    /** The shadow ray o + t·d, t in (tMin, tMax), towards the last light, found an occluder or not. */
+    void probeShadowRay(double ox, double oy, double oz, double dx, double dy, double dz, double tMin, double tMax,
+            boolean occluded) {}
+
+    /** The last light's diffuse term, as added to the colour. */
+    void probeDiffuse(double r, double g, double b) {}
+
+    /** The last light's specular term, as added to the colour, with n·h. */
+    void probeSpecular(double nh, double r, double g, double b) {}
+
+    /** The ray's colour: the sum (r, g, b) before clamping and the clamped colour in out. */
+    void probeColour(double r, double g, double b, double[] out) {}
+
+    /** The primary ray about to be traced is the sample at image position (sx, sy). */
+    void probeSample(double sx, double sy) {}
 
     /** max(1, |o|∞, |x|∞): x = o + t·d is accurate to a few ulps of this (RTS-SPEC §5). */
     private static double magnitude(double ox, double oy, double oz, double x, double y, double z) {

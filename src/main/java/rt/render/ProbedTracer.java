@@ -1,0 +1,63 @@
+package rt.render;
+
+import java.util.ArrayList;
+import java.util.List;
+import rt.accel.Hit;
+import rt.math.Vec3;
+
+/**
+ * A {@link Tracer} whose hooks report to a {@link ShadingProbe}: the same shading code, so
+ * the probe sees exactly what the render computes. Loading this class makes the hooks of
+ * {@code Tracer} polymorphic, so only an explaining process (or a window once it has
+ * explained a pixel) ever has it loaded.
+ */
+final class ProbedTracer extends Tracer {
+    /** At most this many surfaces reported as left out by a shadow ray's tMin. */
+    static final int MAX_EXCLUDED = 8;
+
+    private final ShadingProbe probe;
+
+    ProbedTracer(SceneData s, ShadingProbe probe) {
+        super(s);
+        this.probe = probe;
+    }
+
+    @Override void probeSample(double sx, double sy) { probe.sample(sx, sy); }
+
+    @Override void probeRay(long depth, double weight, double ox, double oy, double oz, double dx, double dy, double dz) {
+        probe.ray(depth, weight, new Vec3(ox, oy, oz), new Vec3(dx, dy, dz));
+    }
+
+    @Override void probeHit(Hit hit, double x, double y, double z, double gx, double gy, double gz,
+            double nx, double ny, double nz, boolean outside, int material, double r, double g, double b) {
+        probe.hit(hit.copy(), new Vec3(x, y, z), new Vec3(gx, gy, gz), new Vec3(nx, ny, nz), outside, material, new Vec3(r, g, b));
+    }
+
+    @Override void probeLight(int light, double lx, double ly, double lz, double nl) {
+        probe.light(s.lightSource[light], new Vec3(lx, ly, lz), nl);
+    }
+
+    @Override void probeShadowRay(double ox, double oy, double oz, double dx, double dy, double dz,
+            double tMin, double tMax, boolean occluded) {
+        // The same intersector, so the same sphere is skipped as for the verdict itself; the
+        // shading code reads neither its ray nor the hit record after a shadow ray.
+        Hit occluder = new Hit();
+        if (!isect.nearest(ox, oy, oz, dx, dy, dz, tMin, tMax, occluder)) occluder = null;
+        List<Hit> excluded = new ArrayList<>();
+        for (double from = 0; tMin > 0 && excluded.size() < MAX_EXCLUDED; ) {
+            Hit h = new Hit();
+            if (!isect.nearest(ox, oy, oz, dx, dy, dz, from, Math.nextUp(tMin), h)) break;
+            excluded.add(h);
+            from = h.t;
+        }
+        probe.shadowRay(new Vec3(ox, oy, oz), new Vec3(dx, dy, dz), tMin, tMax, occluded, occluder, excluded);
+    }
+
+    @Override void probeDiffuse(double r, double g, double b) { probe.diffuse(new Vec3(r, g, b)); }
+
+    @Override void probeSpecular(double nh, double r, double g, double b) { probe.specular(nh, new Vec3(r, g, b)); }
+
+    @Override void probeColour(double r, double g, double b, double[] out) {
+        probe.colour(new Vec3(r, g, b), new Vec3(out[0], out[1], out[2]));
+    }
+}
