@@ -19,6 +19,7 @@
     <picocli.version>4.7.7</picocli.version>
     <jqwik.version>1.9.3</jqwik.version>
     <xchart.version>3.8.8</xchart.version>
+    <jackson.version>2.23.0</jackson.version>
   </properties>
 
   <dependencies>
@@ -44,6 +45,13 @@
       <groupId>org.knowm.xchart</groupId>
       <artifactId>xchart</artifactId>
       <version>${xchart.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <!-- tests read the explanation's JSON back with a real parser (rt writes it with its own few lines) -->
+    <dependency>
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+      <version>${jackson.version}</version>
       <scope>test</scope>
     </dependency>
     <!-- property-based fuzzing of the reader -->
