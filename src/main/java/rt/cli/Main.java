@@ -9,7 +9,6 @@ import java.io.FileOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
@@ -20,10 +19,6 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
-import rt.explain.ExplanationJson;
-import rt.explain.ExplanationText;
-import rt.explain.Explainer;
-import rt.explain.PixelExplanation;
 import rt.output.PngWriter;
 import rt.parse.Diagnostic;
 import rt.parse.ReadResult;
@@ -156,10 +151,8 @@ public final class Main implements Callable<Integer> {
                 return usage("--explain-format must be text or json, not '" + explainFormat + "'");
             }
             pixels = new int[2 * explain.size()];
-            for (int i = 0; i < explain.size(); i++) {
-                String problem = pixel(explain.get(i), pixels, 2 * i);
-                if (problem != null) return usage("--explain " + problem);
-            }
+            String problem = ExplainCommand.parse(explain, size.width(), size.height(), pixels);
+            if (problem != null) return usage("--explain " + problem);
             if (stats) err.println("rt: warning: --stats has no effect with --explain");
         } else if (explainFormat != null) {
             err.println("rt: warning: --explain-format has no effect without --explain");
@@ -190,7 +183,7 @@ public final class Main implements Callable<Integer> {
         RenderOptions options = new RenderOptions(size.width(), size.height(), spp, precise ? Mode.PRECISE : Mode.REFERENCE, threads,
                 adaptive, threshold == null ? RenderOptions.DEFAULT_THRESHOLD : threshold);
         if (window) return showWindow(read.scene(), options);
-        if (pixels != null) return explain(read, options, pixels, "json".equals(explainFormat));
+        if (pixels != null) return ExplainCommand.write(read, options, pixels, "json".equals(explainFormat), output, err);
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         rt.scene.Camera camera = read.scene().camera();
@@ -227,51 +220,6 @@ public final class Main implements Callable<Integer> {
             err.printf("rt: rays: %d primary, %d shadow, %d reflection%n", r.primary(), r.shadow(), r.reflection());
             err.printf("rt: render %.1f ms with %d threads, %.2f M rays/s%n", renderNanos / 1e6, threads,
                     r.total() / (renderNanos / 1e3));
-        }
-        return ExitCode.OK;
-    }
-
-    /**
-     * Parses {@code X,Y} into out[at], out[at + 1]; returns what is wrong with it (naming the
-     * image size), or null.
-     */
-    private String pixel(String text, int[] out, int at) {
-        String[] parts = text.split(",", -1);
-        try {
-            if (parts.length != 2) throw new NumberFormatException();
-            out[at] = Integer.parseInt(parts[0].trim());
-            out[at + 1] = Integer.parseInt(parts[1].trim());
-        } catch (NumberFormatException e) {
-            return "'" + text + "' is not a pixel X,Y (for example --explain 256,128)";
-        }
-        int w = size.width(), h = size.height();
-        if (out[at] < 0 || out[at + 1] < 0 || out[at] >= w || out[at + 1] >= h) {
-            return "pixel (" + out[at] + ", " + out[at + 1] + ") is outside the " + w + "x" + h + " image (x 0.."
-                    + (w - 1) + ", y 0.." + (h - 1) + ")";
-        }
-        return null;
-    }
-
-    /** Writes the explanation of each pixel, text or one JSON document a line, to standard output or -o. */
-    private int explain(ReadResult read, RenderOptions options, int[] pixels, boolean json) {
-        Explainer explainer = new Explainer(read.scene(), read.sources(), options);
-        try (PrintStream out = new PrintStream(new BufferedOutputStream(output == null
-                ? new FileOutputStream(FileDescriptor.out) : Files.newOutputStream(output), 1 << 16), false,
-                StandardCharsets.UTF_8)) {
-            for (int i = 0; i < pixels.length; i += 2) {
-                PixelExplanation e = explainer.explain(pixels[i], pixels[i + 1]);
-                if (json) {
-                    out.println(ExplanationJson.of(e));
-                } else {
-                    if (i > 0) out.println();
-                    out.print(ExplanationText.of(e));
-                }
-            }
-            out.flush();
-            if (out.checkError()) throw new IOException("write failed");
-        } catch (IOException e) {
-            err.println("rt: cannot write the explanation" + (output == null ? "" : " to " + output) + ": " + e.getMessage());
-            return ExitCode.IO;
         }
         return ExitCode.OK;
     }
