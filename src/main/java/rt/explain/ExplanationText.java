@@ -67,7 +67,7 @@ public final class ExplanationText {
         String why;
         if (a.level() == a.maxLevel()) why = "the sample budget (--spp) is spent";
         else if (a.level() == 0) why = "its contrast with its neighbours does not exceed the threshold";
-        else why = "the estimated error of its mean does not exceed the threshold";
+        else why = "the estimated error of its mean" + (a.level() == 1 ? ", and its contrast," : "") + " does not exceed the threshold";
         line(1, "stopped there: " + why);
     }
 
@@ -98,8 +98,10 @@ public final class ExplanationText {
     }
 
     private void hit(int d, Hit h) {
+        // a sphere has an outside and an inside; a triangle or plane a front (where its normal points) and a back
+        boolean sphere = h.surface().type().equals("ss");
         line(d, "hit " + source(h.surface()) + " at t = " + num(h.t()) + ", point " + vec(h.point()) + ", from the "
-                + (h.outside() ? "outside" : "inside (normals flipped to face the ray)"));
+                + (h.outside() ? (sphere ? "outside" : "front") : (sphere ? "inside" : "back") + " (normals flipped to face the ray)"));
         placements(d + 1, h.surface());
         if (h.curved()) {
             double len = h.normal().length();

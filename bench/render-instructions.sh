@@ -1,0 +1,31 @@
+#!/bin/bash
+# Instructions executed by the render alone (callgrind, load-independent), for builds of rt:
+#   bench/render-instructions.sh "A.jar B.jar ..." scene.rts...
+# Each scene is rendered at 128x128 on one thread, 8 times to warm up (with -Xbatch, so the
+# JIT's decisions are the same every run), then 4 times with callgrind's instrumentation on.
+# The count is reproducible to about 0.05 % from run to run.
+set -e
+cd "$(dirname "$0")/.."
+out=$(mktemp -d)
+javac -d "$out" -cp target/rt.jar bench/RenderInstructions.java
+for scene in "${@:2}"; do
+  for jar in $1; do
+    mkfifo "$out/in"
+    valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file="$out/cg" \
+        java -Xbatch -XX:+UseSerialGC -cp "$jar:$out" RenderInstructions "$scene" 128 8 4 \
+        < "$out/in" > "$out/log" 2> "$out/err" &
+    exec 3> "$out/in"
+    until grep -q ready "$out/log" 2>/dev/null; do sleep 1; done
+    pid=$(pgrep -f "callgrind-out-file=$out/cg" | head -1)
+    callgrind_control -i on "$pid" > /dev/null
+    echo go >&3
+    until grep -q done "$out/log" 2>/dev/null; do sleep 1; done
+    callgrind_control -i off "$pid" > /dev/null
+    echo bye >&3
+    exec 3>&-
+    wait
+    printf '%-40s %-28s %s instructions\n' "$jar" "$(basename "$scene")" "$(sed -n 's/.*Collected : //p' "$out/err")"
+    rm -f "$out/in" "$out/cg" "$out/log" "$out/err"
+  done
+done
+rm -rf "$out"
