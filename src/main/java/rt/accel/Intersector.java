@@ -25,16 +25,21 @@ public final class Intersector {
     private final SceneGeometry g;
     private final BvhTree top;
     private final BvhTree[] meshBvh;
-    private final boolean hasTriangles, hasBoxes;
-    private final int[] stack = new int[4 * BvhTree.MAX_DEPTH + 16];
+    // the traversal stack: deferred children, as node or first primitive, primitive count (0: an interior node) and entry distance
+    private final int[] stackNode = new int[4 * BvhTree.MAX_DEPTH + 16], stackCount = new int[4 * BvhTree.MAX_DEPTH + 16];
+    private final double[] stackEntry = new double[4 * BvhTree.MAX_DEPTH + 16];
 
-    // the current ray and its precomputed forms
+    // the current ray and its precomputed forms, each made when first needed: the slab tests'
+    // reciprocals and near-child signs (boxReady), the watertight test's shear (shearReady)
     private double ox, oy, oz, dx, dy, dz, dd, ix, iy, iz;
+    private int nearSigns;
     private int kx, ky, kz;
     private double okx, oky, okz, shx, shy, shz;
+    private boolean boxReady, shearReady;
     // the world ray's, kept while the current ray is in an instance's space
     private double sox, soy, soz, sdx, sdy, sdz, sdd, six, siy, siz, sokx, soky, sokz, sshx, sshy, sshz;
-    private int skx, sky, skz;
+    private int snearSigns, skx, sky, skz;
+    private boolean sboxReady, sshearReady;
     // barycentrics of the last triangle hit by triangle(); whether sphere() last returned its far root
     private double ua, ub, uc;
     private boolean farRoot;
@@ -49,10 +54,6 @@ public final class Intersector {
         this.g = g;
         this.top = acc == null ? null : acc.top;
         this.meshBvh = acc == null ? new BvhTree[g.meshes.length] : acc.meshes;
-        this.hasTriangles = g.instanceCount > 0;
-        boolean boxes = top != null;
-        for (BvhTree b : meshBvh) boxes |= b != null;
-        this.hasBoxes = boxes;
     }
 
     /** The BVHs to use for {@code g}: a tree for each level with at least {@link #BVH_THRESHOLD} primitives. */
@@ -63,7 +64,7 @@ public final class Intersector {
         BvhTree[] meshes = new BvhTree[g.meshes.length];
         for (int i = 0; i < meshes.length; i++) {
             Mesh m = g.meshes[i];
-            if (m.count >= threshold) meshes[i] = BvhTree.build(m.triangleBounds(), m.count);
+            if (m.count >= threshold) meshes[i] = m.tree; // made with the mesh, which is in its leaves' order
         }
         BvhTree top = null;
         int n = g.boundedCount();
@@ -75,8 +76,18 @@ public final class Intersector {
         return new Bvh(top, meshes);
     }
 
-    /** Makes (o, d) the current ray; package-private for the micro-benchmarks of the single tests. */
+    /** Makes (o, d) the current ray with all its set-up made; package-private for the micro-benchmarks of the single tests. */
     void setRay(double ox, double oy, double oz, double dx, double dy, double dz) {
+        begin(ox, oy, oz, dx, dy, dz);
+        boxSetUp();
+        shearSetUp();
+    }
+
+    /**
+     * Makes (o, d) the current ray. Its set-up for box and triangle tests waits until a test
+     * needs it: a ray that meets no box (or only spheres and planes) never pays for it.
+     */
+    private void begin(double ox, double oy, double oz, double dx, double dy, double dz) {
         this.ox = ox;
         this.oy = oy;
         this.oz = oz;
@@ -84,13 +95,28 @@ public final class Intersector {
         this.dy = dy;
         this.dz = dz;
         dd = dx * dx + dy * dy + dz * dz;
-        if (hasBoxes) { // the slab tests' reciprocals: not needed where every level is linear
-            ix = 1 / dx;
-            iy = 1 / dy;
-            iz = 1 / dz;
-        }
-        if (!hasTriangles) return;
-        // watertight triangle set-up (Woop, Benthin, Wald, JCGT 2013): shear so the ray is +z
+        boxReady = shearReady = false;
+    }
+
+    /** The slab tests' reciprocals, and per axis whether the ray runs towards −∞ on it (bit a of {@link #nearSigns}). */
+    private void boxSetUp() {
+        ix = 1 / dx;
+        iy = 1 / dy;
+        iz = 1 / dz;
+        nearSigns = negative(dx) | negative(dy) << 1 | negative(dz) << 2;
+        boxReady = true;
+    }
+
+    /**
+     * 1 if x &lt; 0, else 0, from the sign bit rather than a compare (a branch the JIT saw go one
+     * way only in the first rays costs a recompilation when it goes the other): x + 0.0 turns
+     * −0 into +0, so its sign bit is x &lt; 0 for every x but NaN (a ray with a NaN direction
+     * meets nothing, in whatever order it is searched).
+     */
+    private static int negative(double x) { return (int) (Double.doubleToRawLongBits(x + 0.0) >>> 63); }
+
+    /** The watertight triangle set-up (Woop, Benthin, Wald, JCGT 2013): shear so the ray is +z. */
+    private void shearSetUp() {
         double ax = Math.abs(dx), ay = Math.abs(dy), az = Math.abs(dz);
         kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
         kx = kz == 2 ? 0 : kz + 1;
@@ -107,6 +133,7 @@ public final class Intersector {
         okx = comp(kx, ox, oy, oz);
         oky = comp(ky, ox, oy, oz);
         okz = comp(kz, ox, oy, oz);
+        shearReady = true;
     }
 
     private static double comp(int k, double x, double y, double z) {
@@ -117,9 +144,10 @@ public final class Intersector {
     private void enterInstance(int inst) {
         sox = ox; soy = oy; soz = oz; sdx = dx; sdy = dy; sdz = dz; sdd = dd; six = ix; siy = iy; siz = iz;
         skx = kx; sky = ky; skz = kz; sokx = okx; soky = oky; sokz = okz; sshx = shx; sshy = shy; sshz = shz;
+        snearSigns = nearSigns; sboxReady = boxReady; sshearReady = shearReady;
         final double[] w = g.worldToInstance;
         int o = 12 * inst;
-        setRay(w[o] * ox + w[o + 1] * oy + w[o + 2] * oz + w[o + 3],
+        begin(w[o] * ox + w[o + 1] * oy + w[o + 2] * oz + w[o + 3],
                 w[o + 4] * ox + w[o + 5] * oy + w[o + 6] * oz + w[o + 7],
                 w[o + 8] * ox + w[o + 9] * oy + w[o + 10] * oz + w[o + 11],
                 w[o] * dx + w[o + 1] * dy + w[o + 2] * dz,
@@ -130,6 +158,7 @@ public final class Intersector {
     private void leaveInstance() {
         ox = sox; oy = soy; oz = soz; dx = sdx; dy = sdy; dz = sdz; dd = sdd; ix = six; iy = siy; iz = siz;
         kx = skx; ky = sky; kz = skz; okx = sokx; oky = soky; okz = sokz; shx = sshx; shy = sshy; shz = sshz;
+        nearSigns = snearSigns; boxReady = sboxReady; shearReady = sshearReady;
     }
 
     /**
@@ -142,35 +171,17 @@ public final class Intersector {
     /** Finds the nearest hit in (tMin, tMax); fills {@code hit} and returns true if there is one. */
     public boolean nearest(double ox, double oy, double oz, double dx, double dy, double dz,
             double tMin, double tMax, Hit hit) {
-        setRay(ox, oy, oz, dx, dy, dz);
+        begin(ox, oy, oz, dx, dy, dz);
         best = tMax;
         found = false;
         out = hit;
         if (top == null) {
             for (int i = 0, n = g.boundedCount(); i < n; i++) nearestPrimitive(i, tMin, 0);
-        } else if (top.nodeCount > 0) {
-            int sp = 0, node = 0;
-            final float[] box = top.box;
-            while (true) {
-                if (boxHit(box, 6 * node, tMin, best)) {
-                    int info = top.info[node];
-                    if (info >>> 2 != 0) {
-                        int first = top.link[node];
-                        for (int k = first, end = first + (info >>> 2); k < end; k++) nearestPrimitive(top.primitives[k], tMin, sp);
-                    } else {
-                        int a = info & 3; // visit the child nearer the ray's origin first
-                        if (a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0) {
-                            stack[sp++] = node + 1;
-                            node = top.link[node];
-                        } else {
-                            stack[sp++] = top.link[node];
-                            node = node + 1;
-                        }
-                        continue;
-                    }
-                }
-                if (sp == 0) break;
-                node = stack[--sp];
+        } else if (top.nodeCount > 0 && rootEntry(top, tMin, best) <= best) {
+            if (top.rootCount > 0) {
+                nearestInTopLeaf(0, top.rootCount, tMin, 0);
+            } else {
+                nearestInTop(tMin);
             }
         }
         for (int i = 0; i < g.planeCount; i++) {
@@ -185,6 +196,59 @@ public final class Intersector {
         }
         out = null;
         return found;
+    }
+
+    // The nearest searches below visit the leaves in the order of a depth-first walk that
+    // takes the child nearer the ray's origin (by the sign of d on the split axis) first, and
+    // skip a subtree whose box the ray enters beyond the nearest hit so far. Both children's
+    // boxes are tested when their parent is visited; a deferred child keeps its entry
+    // distance on the stack and is skipped when popped if the nearest hit has come closer.
+    // Which hit wins between equal t is decided by that order alone.
+
+    private void nearestInTop(double tMin) {
+        final BvhTree b = top;
+        final int[] n = b.nodes;
+        int sp = 0, node = 0;
+        while (true) {
+            int o = node << 4;
+            int info = n[o + 14];
+            int near = (nearSigns >>> (info & 3)) & 1; // the child nearer the ray's origin first
+            double e0 = boxEntry(n, o + 6 * near, tMin, best), e1 = boxEntry(n, o + 6 - 6 * near, tMin, best);
+            int next = -1;
+            if (e0 <= best) {
+                int count = near == 0 ? info >>> 2 : n[o + 15], ref = n[o + 12 + near];
+                if (count > 0) nearestInTopLeaf(ref, count, tMin, sp);
+                else next = ref;
+            }
+            if (e1 <= best) {
+                int count = near == 0 ? n[o + 15] : info >>> 2, ref = n[o + 13 - near];
+                if (next >= 0) {
+                    push(sp++, ref, count, e1);
+                } else if (count > 0) {
+                    nearestInTopLeaf(ref, count, tMin, sp);
+                } else {
+                    next = ref;
+                }
+            }
+            while (next < 0) {
+                if (sp == 0) return;
+                sp--;
+                if (!(stackEntry[sp] <= best)) continue;
+                if (stackCount[sp] > 0) nearestInTopLeaf(stackNode[sp], stackCount[sp], tMin, sp);
+                else next = stackNode[sp];
+            }
+            node = next;
+        }
+    }
+
+    private void nearestInTopLeaf(int first, int count, double tMin, int sp) {
+        for (int k = first, end = first + count; k < end; k++) nearestPrimitive(top.primitives[k], tMin, sp);
+    }
+
+    private void push(int sp, int node, int count, double entry) {
+        stackNode[sp] = node;
+        stackCount[sp] = count;
+        stackEntry[sp] = entry;
     }
 
     private void nearestPrimitive(int p, double tMin, int sp) {
@@ -212,33 +276,53 @@ public final class Intersector {
         Mesh mesh = g.meshes[meshIndex];
         BvhTree b = meshBvh[meshIndex];
         if (b == null) {
+            if (!shearReady) shearSetUp();
             for (int i = 0; i < mesh.count; i++) nearestTriangle(mesh, inst, i, tMin);
-        } else {
-            int sp = base, node = 0;
-            final float[] box = b.box;
-            while (true) {
-                if (boxHit(box, 6 * node, tMin, best)) {
-                    int info = b.info[node];
-                    if (info >>> 2 != 0) {
-                        int first = b.link[node];
-                        for (int k = first, end = first + (info >>> 2); k < end; k++) nearestTriangle(mesh, inst, b.primitives[k], tMin);
-                    } else {
-                        int a = info & 3; // visit the child nearer the ray's origin first
-                        if (a == 0 ? dx < 0 : a == 1 ? dy < 0 : dz < 0) {
-                            stack[sp++] = node + 1;
-                            node = b.link[node];
-                        } else {
-                            stack[sp++] = b.link[node];
-                            node = node + 1;
-                        }
-                        continue;
-                    }
-                }
-                if (sp == base) break;
-                node = stack[--sp];
-            }
+        } else if (b.nodeCount > 0 && rootEntry(b, tMin, best) <= best) {
+            if (!shearReady) shearSetUp();
+            if (b.rootCount > 0) nearestInMeshLeaf(b, mesh, inst, 0, b.rootCount, tMin);
+            else nearestInMesh(b, mesh, inst, tMin, base);
         }
         if (moved) leaveInstance();
+    }
+
+    private void nearestInMesh(BvhTree b, Mesh mesh, int inst, double tMin, int base) {
+        final int[] n = b.nodes;
+        int sp = base, node = 0;
+        while (true) {
+            int o = node << 4;
+            int info = n[o + 14];
+            int near = (nearSigns >>> (info & 3)) & 1; // the child nearer the ray's origin first
+            double e0 = boxEntry(n, o + 6 * near, tMin, best), e1 = boxEntry(n, o + 6 - 6 * near, tMin, best);
+            int next = -1;
+            if (e0 <= best) {
+                int count = near == 0 ? info >>> 2 : n[o + 15], ref = n[o + 12 + near];
+                if (count > 0) nearestInMeshLeaf(b, mesh, inst, ref, count, tMin);
+                else next = ref;
+            }
+            if (e1 <= best) {
+                int count = near == 0 ? n[o + 15] : info >>> 2, ref = n[o + 13 - near];
+                if (next >= 0) {
+                    push(sp++, ref, count, e1);
+                } else if (count > 0) {
+                    nearestInMeshLeaf(b, mesh, inst, ref, count, tMin);
+                } else {
+                    next = ref;
+                }
+            }
+            while (next < 0) {
+                if (sp == base) return;
+                sp--;
+                if (!(stackEntry[sp] <= best)) continue;
+                if (stackCount[sp] > 0) nearestInMeshLeaf(b, mesh, inst, stackNode[sp], stackCount[sp], tMin);
+                else next = stackNode[sp];
+            }
+            node = next;
+        }
+    }
+
+    private void nearestInMeshLeaf(BvhTree b, Mesh mesh, int inst, int first, int count, double tMin) {
+        for (int k = first, end = first + count; k < end; k++) nearestTriangle(mesh, inst, k, tMin);
     }
 
     private void nearestTriangle(Mesh mesh, int inst, int i, double tMin) {
@@ -259,32 +343,49 @@ public final class Intersector {
     /** Whether any surface lies at t in (tMin, tMax) along the ray. */
     public boolean occluded(double ox, double oy, double oz, double dx, double dy, double dz,
             double tMin, double tMax) {
-        setRay(ox, oy, oz, dx, dy, dz);
+        begin(ox, oy, oz, dx, dy, dz);
         for (int i = 0; i < g.planeCount; i++) if (plane(i, tMin, tMax) < tMax) return true;
+        return search(tMin, tMax);
+    }
+
+    /** The search for any occluder of the current ray in (tMin, tMax), planes aside. */
+    private boolean search(double tMin, double tMax) {
         if (top == null) {
             for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, 0)) return true;
             return false;
         }
-        if (top.nodeCount == 0) return false;
+        if (top.nodeCount == 0 || !(rootEntry(top, tMin, tMax) <= tMax)) return false;
+        if (top.rootCount > 0) return occludedInTopLeaf(0, top.rootCount, tMin, tMax, 0);
+        // any hit will do, so no order: the left child first
+        final int[] n = top.nodes;
         int sp = 0, node = 0;
-        final float[] box = top.box;
         while (true) {
-            if (boxHit(box, 6 * node, tMin, tMax)) {
-                int info = top.info[node];
-                if (info >>> 2 != 0) {
-                    int first = top.link[node];
-                    for (int k = first, end = first + (info >>> 2); k < end; k++) {
-                        if (occludedBy(top.primitives[k], tMin, tMax, sp)) return true;
-                    }
-                } else {
-                    stack[sp++] = top.link[node];
-                    node = node + 1;
-                    continue;
-                }
+            int o = node << 4;
+            int next = -1;
+            if (boxEntry(n, o, tMin, tMax) <= tMax) {
+                int count = n[o + 14] >>> 2, ref = n[o + 12];
+                if (count == 0) next = ref;
+                else if (occludedInTopLeaf(ref, count, tMin, tMax, sp)) return true;
             }
-            if (sp == 0) return false;
-            node = stack[--sp];
+            if (boxEntry(n, o + 6, tMin, tMax) <= tMax) {
+                int count = n[o + 15], ref = n[o + 13];
+                if (next >= 0) push(sp++, ref, count, 0);
+                else if (count == 0) next = ref;
+                else if (occludedInTopLeaf(ref, count, tMin, tMax, sp)) return true;
+            }
+            while (next < 0) {
+                if (sp == 0) return false;
+                sp--;
+                if (stackCount[sp] == 0) next = stackNode[sp];
+                else if (occludedInTopLeaf(stackNode[sp], stackCount[sp], tMin, tMax, sp)) return true;
+            }
+            node = next;
         }
+    }
+
+    private boolean occludedInTopLeaf(int first, int count, double tMin, double tMax, int sp) {
+        for (int k = first, end = first + count; k < end; k++) if (occludedBy(top.primitives[k], tMin, tMax, sp)) return true;
+        return false;
     }
 
     private boolean occludedBy(int p, double tMin, double tMax, int sp) {
@@ -301,32 +402,78 @@ public final class Intersector {
         Mesh mesh = g.meshes[meshIndex];
         BvhTree b = meshBvh[meshIndex];
         if (b == null) {
+            if (!shearReady) shearSetUp();
             for (int i = 0; i < mesh.count; i++) if (triangle(mesh, i, tMin, tMax) < tMax) return true;
             return false;
         }
+        if (b.nodeCount == 0 || !(rootEntry(b, tMin, tMax) <= tMax)) return false;
+        if (!shearReady) shearSetUp();
+        if (b.rootCount > 0) return occludedInMeshLeaf(b, mesh, 0, b.rootCount, tMin, tMax);
+        final int[] n = b.nodes;
         int sp = base, node = 0;
-        final float[] box = b.box;
         while (true) {
-            if (boxHit(box, 6 * node, tMin, tMax)) {
-                int info = b.info[node];
-                if (info >>> 2 != 0) {
-                    int first = b.link[node];
-                    for (int k = first, end = first + (info >>> 2); k < end; k++) {
-                        if (triangle(mesh, b.primitives[k], tMin, tMax) < tMax) return true;
-                    }
-                } else {
-                    stack[sp++] = b.link[node];
-                    node = node + 1;
-                    continue;
-                }
+            int o = node << 4;
+            int next = -1;
+            if (boxEntry(n, o, tMin, tMax) <= tMax) {
+                int count = n[o + 14] >>> 2, ref = n[o + 12];
+                if (count == 0) next = ref;
+                else if (occludedInMeshLeaf(b, mesh, ref, count, tMin, tMax)) return true;
             }
-            if (sp == base) return false;
-            node = stack[--sp];
+            if (boxEntry(n, o + 6, tMin, tMax) <= tMax) {
+                int count = n[o + 15], ref = n[o + 13];
+                if (next >= 0) push(sp++, ref, count, 0);
+                else if (count == 0) next = ref;
+                else if (occludedInMeshLeaf(b, mesh, ref, count, tMin, tMax)) return true;
+            }
+            while (next < 0) {
+                if (sp == base) return false;
+                sp--;
+                if (stackCount[sp] == 0) next = stackNode[sp];
+                else if (occludedInMeshLeaf(b, mesh, stackNode[sp], stackCount[sp], tMin, tMax)) return true;
+            }
+            node = next;
         }
     }
 
-    boolean boxHit(float[] b, int o, double tMin, double tMax) {
-        // slab test; a NaN from 0·∞ (ray in a slab's plane) fails both comparisons and is ignored
+    private boolean occludedInMeshLeaf(BvhTree b, Mesh mesh, int first, int count, double tMin, double tMax) {
+        for (int k = first, end = first + count; k < end; k++) if (triangle(mesh, k, tMin, tMax) < tMax) return true;
+        return false;
+    }
+
+    /** {@link #boxEntry} for a tree's root box, making the ray's box set-up first if it has none yet. */
+    private double rootEntry(BvhTree b, double tMin, double tMax) {
+        if (!boxReady) boxSetUp();
+        return boxEntry(b.rootBox, 0, tMin, tMax);
+    }
+
+    /**
+     * Slab test of the box at b[o..o+5] (min x y z, max x y z, as float bits): the distance
+     * at which the ray enters it within (tMin, tMax), or NaN if it misses it. A NaN from
+     * 0·∞ (a ray in a slab's plane) fails both comparisons and is ignored.
+     */
+    double boxEntry(int[] b, int o, double tMin, double tMax) {
+        double t0 = (Float.intBitsToFloat(b[o]) - ox) * ix, t1 = (Float.intBitsToFloat(b[o + 3]) - ox) * ix;
+        if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
+        t1 *= BOX_ROBUST;
+        if (t0 > tMin) tMin = t0;
+        if (t1 < tMax) tMax = t1;
+        t0 = (Float.intBitsToFloat(b[o + 1]) - oy) * iy;
+        t1 = (Float.intBitsToFloat(b[o + 4]) - oy) * iy;
+        if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
+        t1 *= BOX_ROBUST;
+        if (t0 > tMin) tMin = t0;
+        if (t1 < tMax) tMax = t1;
+        t0 = (Float.intBitsToFloat(b[o + 2]) - oz) * iz;
+        t1 = (Float.intBitsToFloat(b[o + 5]) - oz) * iz;
+        if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
+        t1 *= BOX_ROBUST;
+        if (t0 > tMin) tMin = t0;
+        if (t1 < tMax) tMax = t1;
+        return tMin <= tMax ? tMin : Double.NaN;
+    }
+
+    /** {@link #boxEntry(int[], int, double, double)} for a box of plain floats. */
+    double boxEntry(float[] b, int o, double tMin, double tMax) {
         double t0 = (b[o] - ox) * ix, t1 = (b[o + 3] - ox) * ix;
         if (t0 > t1) { double s = t0; t0 = t1; t1 = s; }
         t1 *= BOX_ROBUST;
@@ -344,9 +491,8 @@ public final class Intersector {
         t1 *= BOX_ROBUST;
         if (t0 > tMin) tMin = t0;
         if (t1 < tMax) tMax = t1;
-        return tMin <= tMax;
+        return tMin <= tMax ? tMin : Double.NaN;
     }
-
     /**
      * Ray against sphere i, in the space where it is the unit sphere at the origin. With
      * f the origin there and u the unit direction, the roots of s² + 2(f·u)s + (f·f − 1) = 0
@@ -424,22 +570,28 @@ public final class Intersector {
      * Returns t (and sets the barycentrics) or +∞.
      */
     double triangle(Mesh mesh, int i, double tMin, double tMax) {
-        final double[] p = mesh.vertices;
+        final double[] p = mesh.positions;
         final int[] c = mesh.corners;
-        int a = 6 * c[3 * i], b = 6 * c[3 * i + 1], e = 6 * c[3 * i + 2];
-        double ax = p[a + kx] - okx, ay = p[a + ky] - oky, az = p[a + kz] - okz;
-        double bx = p[b + kx] - okx, by = p[b + ky] - oky, bz = p[b + kz] - okz;
-        double cx = p[e + kx] - okx, cy = p[e + ky] - oky, cz = p[e + kz] - okz;
-        ax -= shx * az;
-        ay -= shy * az;
-        bx -= shx * bz;
-        by -= shy * bz;
-        cx -= shx * cz;
-        cy -= shy * cz;
+        final int kx = this.kx, ky = this.ky, kz = this.kz;
+        final double ox = okx, oy = oky, oz = okz, sx = shx, sy = shy;
+        int a = c[3 * i], b = c[3 * i + 1], e = c[3 * i + 2];
+        double az = p[a + kz] - oz, bz = p[b + kz] - oz, cz = p[e + kz] - oz;
+        double ax = p[a + kx] - ox - sx * az, ay = p[a + ky] - oy - sy * az;
+        double bx = p[b + kx] - ox - sx * bz, by = p[b + ky] - oy - sy * bz;
+        double cx = p[e + kx] - ox - sx * cz, cy = p[e + ky] - oy - sy * cz;
         double u = cx * by - cy * bx;
         double v = ax * cy - ay * cx;
         double w = bx * ay - by * ax;
         if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return Double.POSITIVE_INFINITY;
+        return triangleDistance(p, a, b, e, u, v, w, az, bz, cz, tMin, tMax);
+    }
+
+    // Split from triangle() so that the edge test, which rejects most of the triangles a ray
+    // is tested against, is small enough for the JIT to inline into the traversal loops.
+
+    /** The rest of {@link #triangle}, once the ray is known to pass inside the edges (u, v, w). */
+    private double triangleDistance(double[] p, int a, int b, int e, double u, double v, double w,
+            double az, double bz, double cz, double tMin, double tMax) {
         double det = u + v + w;
         if (det == 0) return Double.POSITIVE_INFINITY;
         if (!inRange((u * az + v * bz + w * cz) * shz / det, tMin, tMax)) return Double.POSITIVE_INFINITY;

@@ -4,18 +4,26 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import rt.scene.Instance;
+import rt.scene.Material;
+import rt.scene.Plane;
+import rt.scene.Sphere;
 import rt.scene.Surface;
-import rt.scene.Triangle;
 
 /**
- * Where each primitive of a {@link SceneGeometry} came from: the surface line it was read
- * from and the chain of model instances ({@code io} lines) that placed that copy. Recorded
- * only for geometry built with {@link SceneGeometry#withProvenance} (explaining a pixel): a
- * render keeps none of it, so a 10⁶-triangle scene costs nothing more to render.
+ * Where each primitive of a {@link SceneGeometry} came from: its line type and input line,
+ * the material in force there (with the lines that set it), and the chain of model
+ * instances ({@code io} lines) that placed that copy. Recorded only for geometry built with
+ * {@link SceneGeometry#withProvenance} (explaining a pixel): a render keeps none of it.
+ * Triangles need nothing recorded: their lines and materials stay in the scene model, which
+ * the geometry reaches from a hit's mesh-order index (meshes are kept in BVH leaf order).
  */
 public final class Provenance {
-    /** One copy's source: the surface, and the instances that placed it, outermost first (empty at the top level). */
-    public record Source(Surface surface, List<Instance> placedBy) {}
+    /**
+     * One copy's source: its line type ({@code ss}, {@code ps}, {@code ts}), input line, the
+     * material in force there, and the instances that placed it, outermost first (empty at
+     * the top level).
+     */
+    public record Source(String type, int line, Material material, List<Instance> placedBy) {}
 
     /** A placement chain, innermost instance first, sharing its outer part with its siblings. */
     record Chain(Instance instance, Chain outer) {
@@ -27,30 +35,25 @@ public final class Provenance {
         }
     }
 
-    final List<Surface> spheres = new ArrayList<>(), planes = new ArrayList<>();
+    private final List<Material> sceneMaterials;
+    final List<Sphere> spheres = new ArrayList<>();
+    final List<Plane> planes = new ArrayList<>();
     final List<Chain> sphereChains = new ArrayList<>(), planeChains = new ArrayList<>(), instanceChains = new ArrayList<>();
-    /** Per mesh: its triangles in mesh order; per instance: its mesh's. */
-    final List<Triangle[]> meshTriangles = new ArrayList<>(), instanceTriangles = new ArrayList<>();
+    SceneGeometry geometry; // set once built
 
-    Provenance() {}
-
-    /** The source of sphere {@code i}. */
-    public Source sphere(int i) { return new Source(spheres.get(i), Chain.list(sphereChains.get(i))); }
-
-    /** The source of plane {@code i}. */
-    public Source plane(int i) { return new Source(planes.get(i), Chain.list(planeChains.get(i))); }
-
-    /** The source of triangle {@code tri} of mesh instance {@code inst} (as a {@link Hit} names it). */
-    public Source triangle(int inst, int tri) {
-        return new Source(instanceTriangles.get(inst)[tri], Chain.list(instanceChains.get(inst)));
-    }
+    Provenance(List<Material> sceneMaterials) { this.sceneMaterials = sceneMaterials; }
 
     /** The source of the primitive a hit names: {@link Hit#kind}, {@link Hit#index}, {@link Hit#instance}. */
     public Source of(int kind, int index, int instance) {
         return switch (kind) {
-            case Hit.SPHERE -> sphere(index);
-            case Hit.PLANE -> plane(index);
-            default -> triangle(instance, index);
+            case Hit.SPHERE -> surface("ss", spheres.get(index), sphereChains.get(index));
+            case Hit.PLANE -> surface("ps", planes.get(index), planeChains.get(index));
+            default -> new Source("ts", geometry.triangleLine(instance, index),
+                    sceneMaterials.get(geometry.triangleMaterial(instance, index)), Chain.list(instanceChains.get(instance)));
         };
+    }
+
+    private static Source surface(String type, Surface s, Chain chain) {
+        return new Source(type, s.line(), s.material(), Chain.list(chain));
     }
 }

@@ -103,11 +103,7 @@ public final class Explainer {
     private SourceRef source(Provenance.Source s) {
         List<Placement> placed = new ArrayList<>();
         for (Instance i : s.placedBy()) placed.add(new Placement(i.name(), line(i.line())));
-        return new SourceRef(type(s.surface()), line(s.surface().line()), placed);
-    }
-
-    private static String type(Surface s) {
-        return s instanceof Sphere ? "ss" : s instanceof Plane ? "ps" : "ts";
+        return new SourceRef(s.type(), line(s.line()), placed);
     }
 
     private static boolean same(rt.accel.Hit a, rt.accel.Hit b) {
@@ -117,12 +113,24 @@ public final class Explainer {
     /** Builds the trees from the probe's calls, which nest as the rays do. */
     private final class TreeBuilder implements ShadingProbe {
         final List<Sample> samples = new ArrayList<>();
+        int passes;
         private final Deque<RayBuilder> open = new ArrayDeque<>();
         private double sx, sy;
 
         @Override public void sample(double sx, double sy) {
             this.sx = sx;
             this.sy = sy;
+        }
+
+        @Override public void pass(double tolerance) {
+            samples.clear(); // a second pass replaces the first's samples, as in the render
+            passes++;
+        }
+
+        @Override public void stopped(ShadingProbe.Stop why, Vec3 rest) {
+            RayBuilder r = open.peek();
+            r.stop = why;
+            r.rest = rest;
         }
 
         @Override public void ray(long depth, double weight, Vec3 origin, Vec3 direction) {
@@ -143,7 +151,7 @@ public final class Explainer {
             }
             Provenance.Source src = provenance.of(hit.kind, hit.index, hit.instance);
             r.hit = new Hit(source(src), hit.t, point, geometricNormal, normal, curved,
-                    triangle ? new Vec3(hit.wa, hit.wb, hit.wc) : null, outside, material(material, src.surface().material()));
+                    triangle ? new Vec3(hit.wa, hit.wb, hit.wc) : null, outside, material(material, src.material()));
             for (Light l : scene.lights()) r.lights.add(new LightBuilder(l));
         }
 
@@ -203,6 +211,8 @@ public final class Explainer {
         final List<LightBuilder> lights = new ArrayList<>();
         LightBuilder current;
         Ray reflection;
+        ShadingProbe.Stop stop;
+        Vec3 rest;
 
         RayBuilder(long depth, double weight, Vec3 origin, Vec3 direction) {
             this.depth = depth;
@@ -227,9 +237,12 @@ public final class Explainer {
                 if (depth >= m) return "depth m = " + m + " reached";
                 return "the bound of " + Renderer.MAX_MIRROR_DEPTH + " bounces reached";
             }
+            if (stop == ShadingProbe.Stop.SETTLED) {
+                return "the rest of the mirror chain can add at most " + ExplanationText.vec(rest)
+                        + " to the pixel's colour: it cannot change its bytes (see docs/explain.md)";
+            }
             if (ks.isZero()) return "k_s is zero: not a mirror";
-            return "stop rule: a mirror ray of weight " + ExplanationText.num(weight * ks.maxAbs())
-                    + " cannot change the pixel";
+            return "no mirror ray";
         }
     }
 

@@ -16,6 +16,8 @@ final class ProbedTracer extends Tracer {
     static final int MAX_EXCLUDED = 8;
 
     private final ShadingProbe probe;
+    /** Rays of the current chain reported so far (one more than its levels when the last ray missed). */
+    private int rays;
 
     ProbedTracer(SceneData s, ShadingProbe probe) {
         super(s);
@@ -24,7 +26,13 @@ final class ProbedTracer extends Tracer {
 
     @Override void probeSample(double sx, double sy) { probe.sample(sx, sy); }
 
-    @Override void probeRay(long depth, double weight, double ox, double oy, double oz, double dx, double dy, double dz) {
+    @Override void probePass(double tolerance) { probe.pass(tolerance); }
+
+    @Override void probeRay(double ox, double oy, double oz, double dx, double dy, double dz) {
+        int depth = chain.levels();
+        double weight = 1; // the product of the largest k_s channel of the mirrors above
+        for (int k = 0; k < depth; k++) weight *= Math.max(chain.mirror(k, 0), Math.max(chain.mirror(k, 1), chain.mirror(k, 2)));
+        rays++;
         probe.ray(depth, weight, new Vec3(ox, oy, oz), new Vec3(dx, dy, dz));
     }
 
@@ -57,7 +65,22 @@ final class ProbedTracer extends Tracer {
 
     @Override void probeSpecular(double nh, double r, double g, double b) { probe.specular(nh, new Vec3(r, g, b)); }
 
-    @Override void probeColour(double r, double g, double b, double[] out) {
-        probe.colour(new Vec3(r, g, b), new Vec3(out[0], out[1], out[2]));
+    /** Closes the chain's rays, innermost first, with the colours the chain evaluated. */
+    @Override void probeChain(boolean cut) {
+        int levels = chain.levels();
+        boolean missed = rays > levels;
+        rays = 0;
+        ShadingProbe.Stop why = missed ? ShadingProbe.Stop.MISS
+                : cut ? ShadingProbe.Stop.SETTLED
+                : levels - 1 == s.maxDepth ? ShadingProbe.Stop.DEPTH
+                : ShadingProbe.Stop.NOT_A_MIRROR;
+        probe.stopped(why, cut ? new Vec3(chain.spread(0), chain.spread(1), chain.spread(2)) : Vec3.ZERO);
+        if (missed) probe.colour(Vec3.ZERO, Vec3.ZERO);
+        double[] sums = new double[3 * levels], colours = new double[3 * levels];
+        chain.levelColours(sums, colours);
+        for (int k = levels - 1; k >= 0; k--) {
+            probe.colour(new Vec3(sums[3 * k], sums[3 * k + 1], sums[3 * k + 2]),
+                    new Vec3(colours[3 * k], colours[3 * k + 1], colours[3 * k + 2]));
+        }
     }
 }

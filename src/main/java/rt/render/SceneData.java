@@ -38,6 +38,8 @@ final class SceneData {
 
     SceneData(Scene scene, Mode mode) { this(scene, mode, true, false); }
 
+    SceneData(Scene scene, Mode mode, boolean skipWork) { this(scene, mode, skipWork, false); }
+
     /** {@code provenance}: the geometry also records where each primitive came from (explaining pixels). */
     SceneData(Scene scene, Mode mode, boolean skipWork, boolean provenance) {
         this.skipWork = skipWork;
@@ -86,7 +88,7 @@ final class SceneData {
             if (bvh == null) {
                 long start = System.nanoTime();
                 bvh = Intersector.accelerate(geometry);
-                bvhBuildNanos = System.nanoTime() - start;
+                bvhBuildNanos = System.nanoTime() - start + geometry.meshBuildNanos();
             }
             return bvh;
         }

@@ -12,10 +12,38 @@ import rt.math.Vec3;
  * <p>The calls nest like the ray tree: {@link #ray} opens a ray and {@link #colour} closes
  * it; between them come {@link #hit} (unless the ray missed), then per light
  * {@link #light}, optionally {@link #shadowRay}, {@link #diffuse} and {@link #specular},
- * then possibly a nested mirror ray (depth + 1). A pixel of N samples is N such trees, each
- * announced by {@link #sample}.
+ * then possibly a nested mirror ray (depth + 1). The renderer evaluates a mirror chain from
+ * its far end back, so the rays of one sample are all opened first, then {@link #stopped}
+ * says why the chain ends, then the {@link #colour} calls close them, innermost first. A
+ * pixel of N samples is N such trees, each announced by {@link #sample}; should its mean's
+ * rounding be in doubt after a first {@link #pass}, a second pass traces them all again.
  */
 public interface ShadingProbe {
+    /** Why a mirror chain ends where it does. */
+    enum Stop {
+        /** The last ray met nothing. */
+        MISS,
+        /** The last hit is at depth m (or at the hard bound {@code Renderer.MAX_MIRROR_DEPTH}). */
+        DEPTH,
+        /** The last hit's k_s is zero: it casts no mirror ray. */
+        NOT_A_MIRROR,
+        /** The rest of the chain could no longer change what was asked of it (see {@code MirrorChain.settled}). */
+        SETTLED
+    }
+
+    /**
+     * A pixel of several samples starts a pass over them, each sample traced to within
+     * {@code tolerance} of its exact colour; a second pass (to the arithmetic's resolution)
+     * replaces the first's samples.
+     */
+    default void pass(double tolerance) {}
+
+    /**
+     * The chain of the current sample ends; with {@link Stop#SETTLED}, {@code rest} is how
+     * much more per channel its unfollowed rest could add to the root's colour (else 0).
+     */
+    default void stopped(Stop why, Vec3 rest) {}
+
     /** The next primary ray is the sample through image position (sx, sy). */
     void sample(double sx, double sy);
 

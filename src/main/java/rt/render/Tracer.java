@@ -6,11 +6,18 @@ import rt.accel.SceneGeometry;
 
 /**
  * Whitted-style shading (RTS-SPEC §3) for one thread: finds the nearest hit of a ray and
- * returns its colour, clamped to [0, 1] per channel, recursing for mirror reflection.
+ * returns its colour, clamped to [0, 1] per channel, following its mirror reflections.
  *
  * <pre>
  * colour = k_a·I + Σ_L [n·l > 0, unshadowed] (k_d·I_L·(n·l) + k_s·I_L·max(0, n·h)^p) + k_s·trace(r)
  * </pre>
+ *
+ * A hit casts at most one mirror ray, so the recursion is a chain: {@link #shade} shades one
+ * hit (its local colour L and mirror coefficient k_s go to the {@link MirrorChain}), {@link
+ * #reflect} aims the next ray, and the chain evaluates the clamped colours from its far end
+ * back, as the recursion would. A chain goes to depth m (RTS-SPEC §5), or stops earlier
+ * where the rest of it can no longer change what the caller asked to know (see
+ * {@link MirrorChain#settled}), and never beyond {@link Renderer#MAX_MIRROR_DEPTH}.
  *
  * <p>The {@code probe…} methods are empty hooks at the steps of that computation, which
  * {@link ProbedTracer} overrides to explain a pixel with the very arithmetic that renders
@@ -18,8 +25,6 @@ import rt.accel.SceneGeometry;
  * class-hierarchy analysis inlines them to nothing: the render pays no test per ray.
  */
 class Tracer {
-    /** A mirror branch whose weight (product of k_s so far) is below this cannot change a pixel. */
-    static final double NEGLIGIBLE_WEIGHT = 1e-6;
     /** Shadow rays in reference mode ignore occluders this close (in segment parameter), as the course's solution did. */
     static final double REFERENCE_SHADOW_EPSILON = 0.001;
     /**
@@ -34,33 +39,85 @@ class Tracer {
     final SceneData s;
     final Intersector isect;
     private final Hit hit = new Hit();
+    final MirrorChain chain = new MirrorChain();
     /** Scratch for {@link SceneGeometry#triangleNormals}: facet normal, then three corner normals. */
     private final double[] triangleNormals = new double[12];
+    /** Scratch: a curved triangle's world corners, then the point of {@link #smoothSurface}. */
+    private final double[] corners = new double[12];
     long primaryRays, shadowRays, reflectionRays;
     /** Colours that were NaN or infinite before clamping: always 0 unless a bug (RTS-SPEC §5; read by tests). */
     long nonFiniteColours;
+
+    // the ray being traced, and the sphere whose outside it leaves (it cannot meet it again), or −1
+    private double ox, oy, oz, dx, dy, dz;
+    private int fromSphere;
+    // what {@link #reflect} needs of the last hit shaded: the point, both normals (facing the ray)
+    private double px, py, pz, gx, gy, gz, nx, ny, nz;
+    private boolean blended;
+    private int convexFrom;
 
     Tracer(SceneData s) {
         this.s = s;
         this.isect = new Intersector(s.geometry, s.acceleration());
     }
 
-    /** Colour of the ray o + t·d (t > 0) at recursion depth 0 into out[0..2]. */
+    /**
+     * The colour of the ray o + t·d (t > 0) as the one sample of a pixel, into out[0..2]: its
+     * mirror chain is followed until the rest of it cannot change the colour's 8-bit levels.
+     */
     void tracePrimary(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
-        primaryRays++;
-        trace(ox, oy, oz, dx, dy, dz, 0, 1, -1, out);
+        trace(ox, oy, oz, dx, dy, dz, MirrorChain.RESOLUTION, true, out);
     }
 
-    /** {@code fromSphere}: the sphere whose outside the ray leaves (it cannot meet it again), or −1. */
+    /**
+     * The colour of the ray o + t·d (t > 0) into out[0..2], and into out[3..5] how much more
+     * the unfollowed rest of its mirror chain could add to each channel, at most
+     * {@code tolerance} (0 where the chain was followed to its end).
+     */
+    void tracePrimary(double ox, double oy, double oz, double dx, double dy, double dz, double tolerance, double[] out) {
+        trace(ox, oy, oz, dx, dy, dz, tolerance, false, out);
+    }
+
     private void trace(double ox, double oy, double oz, double dx, double dy, double dz,
-            long depth, double weight, int fromSphere, double[] out) {
-        probeRay(depth, weight, ox, oy, oz, dx, dy, dz);
-        isect.ignoreSphere(fromSphere);
-        if (!isect.nearest(ox, oy, oz, dx, dy, dz, 0, Double.POSITIVE_INFINITY, hit)) {
-            out[0] = out[1] = out[2] = 0;
-            probeColour(0, 0, 0, out);
-            return;
+            double tolerance, boolean byteRule, double[] out) {
+        primaryRays++;
+        this.ox = ox;
+        this.oy = oy;
+        this.oz = oz;
+        this.dx = dx;
+        this.dy = dy;
+        this.dz = dz;
+        fromSphere = -1;
+        chain.clear();
+        boolean cut = false; // stopped before the chain's end: the rest could still add a little
+        for (long depth = 0; shade(); depth++) {
+            if (depth == s.maxDepth) break; // depth m: no mirror ray
+            if (s.skipWork) {
+                if (!chain.reflects()) break; // k_s = 0: no mirror ray
+                if (chain.settled(tolerance, byteRule)) {
+                    cut = true;
+                    break;
+                }
+            }
+            reflect();
         }
+        nonFiniteColours += chain.colour(out);
+        probeChain(cut);
+        if (out.length > 3) {
+            for (int c = 0; c < 3; c++) out[3 + c] = cut ? chain.spread(c) : 0;
+        }
+    }
+
+    /**
+     * Shades the nearest hit of the current ray: adds its local colour (ambient and lights)
+     * and mirror coefficient to the chain and keeps what {@link #reflect} needs. False if the
+     * ray meets nothing (black: the chain ends).
+     */
+    private boolean shade() {
+        final double ox = this.ox, oy = this.oy, oz = this.oz, dx = this.dx, dy = this.dy, dz = this.dz;
+        probeRay(ox, oy, oz, dx, dy, dz);
+        isect.ignoreSphere(fromSphere);
+        if (!isect.nearest(ox, oy, oz, dx, dy, dz, 0, Double.POSITIVE_INFINITY, hit)) return false;
         final double t = hit.t;
         final double x = ox + t * dx, y = oy + t * dy, z = oz + t * dz;
 
@@ -150,6 +207,15 @@ class Tracer {
             double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
             double vx = -dx / dlen, vy = -dy / dlen, vz = -dz / dlen;
             double offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, x, y, z);
+            // where precise-mode shadow rays start: the hit point, or on a curved triangle the
+            // smooth surface over it (else its flat facets shadow each other near the terminator)
+            double sx = x, sy = y, sz = z;
+            if (blended && s.precise && (s.shadows || !s.skipWork)) {
+                smoothSurface(x, y, z, outside);
+                sx = corners[9];
+                sy = corners[10];
+                sz = corners[11];
+            }
             for (int L = 0; L < s.lightCount; L++) {
                 double lx, ly, lz, toLightX = 0, toLightY = 0, toLightZ = 0;
                 boolean point = s.lightIsPoint[L];
@@ -173,7 +239,8 @@ class Tracer {
                 boolean faces = nl > 0;
                 if (!faces && s.skipWork) continue; // n·l ≤ 0: no contribution, so no shadow ray
                 if ((s.shadows || !s.skipWork)
-                        && shadowed(x, y, z, gx, gy, gz, lx, ly, lz, toLightX, toLightY, toLightZ, point, offset) && s.shadows) {
+                        && shadowed(x, y, z, sx, sy, sz, gx, gy, gz, lx, ly, lz, toLightX, toLightY, toLightZ, point, offset)
+                        && s.shadows) {
                     continue;
                 }
                 if (!faces) continue;
@@ -201,36 +268,52 @@ class Tracer {
                 }
             }
         }
+        chain.add(r, gr, b, ksr, ksg, ksb);
 
-        double ks = Math.max(ksr, Math.max(ksg, ksb));
-        if (depth < s.maxDepth && (ks > 0 || !s.skipWork) && (ks == 0 || weight * ks >= NEGLIGIBLE_WEIGHT)) {
-            // r = d − 2(d·n)n with the unit shading normal and unit d
-            double nlen = Math.sqrt(nx * nx + ny * ny + nz * nz);
-            double ux = nx / nlen, uy = ny / nlen, uz = nz / nlen;
-            double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            double ddx = dx / dlen, ddy = dy / dlen, ddz = dz / dlen;
-            double dn = ddx * ux + ddy * uy + ddz * uz;
-            double rx = ddx - 2 * dn * ux, ry = ddy - 2 * dn * uy, rz = ddz - 2 * dn * uz;
-            double offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, x, y, z);
-            // Leave on the incoming side (g faces it, and r·g = −d·g ≥ 0 there), unless a curved
-            // triangle's blended normal sends r through the surface. Not the sign of r·g alone:
-            // for a ray tangent to a sphere it is rounding noise and could start r inside.
-            boolean through = blended && rx * gx + ry * gy + rz * gz < 0;
-            double side = through ? -offset : offset;
-            reflectionRays++;
-            trace(x + side * gx, y + side * gy, z + side * gz, rx, ry, rz, depth + 1, weight * ks, convexFrom, out);
-            r += ksr * out[0];
-            gr += ksg * out[1];
-            b += ksb * out[2];
-        }
-        if (!Double.isFinite(r + gr + b)) nonFiniteColours++;
-        out[0] = clamp(r);
-        out[1] = clamp(gr);
-        out[2] = clamp(b);
-        probeColour(r, gr, b, out);
+        this.px = x;
+        this.py = y;
+        this.pz = z;
+        this.gx = gx;
+        this.gy = gy;
+        this.gz = gz;
+        this.nx = nx;
+        this.ny = ny;
+        this.nz = nz;
+        this.blended = blended;
+        this.convexFrom = convexFrom;
+        return true;
     }
 
-    private boolean shadowed(double x, double y, double z, double gx, double gy, double gz,
+    /** Makes the mirror ray of the last hit shaded the current ray: r = d − 2(d·n)n, unit shading normal and unit d. */
+    private void reflect() {
+        double nlen = Math.sqrt(nx * nx + ny * ny + nz * nz);
+        double ux = nx / nlen, uy = ny / nlen, uz = nz / nlen;
+        double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
+        double ddx = dx / dlen, ddy = dy / dlen, ddz = dz / dlen;
+        double dn = ddx * ux + ddy * uy + ddz * uz;
+        double rx = ddx - 2 * dn * ux, ry = ddy - 2 * dn * uy, rz = ddz - 2 * dn * uz;
+        double offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, px, py, pz);
+        // Leave on the incoming side (g faces it, and r·g = −d·g ≥ 0 there), unless a curved
+        // triangle's blended normal sends r through the surface. Not the sign of r·g alone:
+        // for a ray tangent to a sphere it is rounding noise and could start r inside.
+        boolean through = blended && rx * gx + ry * gy + rz * gz < 0;
+        double side = through ? -offset : offset;
+        reflectionRays++;
+        ox = px + side * gx;
+        oy = py + side * gy;
+        oz = pz + side * gz;
+        dx = rx;
+        dy = ry;
+        dz = rz;
+        fromSphere = convexFrom;
+    }
+
+    /**
+     * Whether light L is blocked as seen from hit point (x, y, z) with unit direction l
+     * towards it and, for a point light, the vector tl from x to it. Precise-mode rays start
+     * from (sx, sy, sz) instead, just off the surface on the light's side.
+     */
+    private boolean shadowed(double x, double y, double z, double sx, double sy, double sz, double gx, double gy, double gz,
             double lx, double ly, double lz, double tlx, double tly, double tlz, boolean point, double offset) {
         shadowRays++;
         if (!s.precise) {
@@ -241,7 +324,9 @@ class Tracer {
         }
         // precise: start beyond the hit point's rounding error, on the light's side of the surface
         double side = gx * lx + gy * ly + gz * lz >= 0 ? offset : -offset;
-        double sx = x + side * gx, sy = y + side * gy, sz = z + side * gz;
+        sx += side * gx;
+        sy += side * gy;
+        sz += side * gz;
         if (point) {
             double qx = x + tlx, qy = y + tly, qz = z + tlz;
             return occluded(sx, sy, sz, qx - sx, qy - sy, qz - sz, 0, 1 - 1e-9);
@@ -258,8 +343,14 @@ class Tracer {
 
     // ---- probe hooks: empty here; see ProbedTracer ------------------------------------------
 
-    /** A ray is traced: a camera ray at depth 0, a mirror ray below; {@code weight} is the product of k_s above it. */
-    void probeRay(long depth, double weight, double ox, double oy, double oz, double dx, double dy, double dz) {}
+    /** The primary ray about to be traced is the sample at image position (sx, sy). */
+    void probeSample(double sx, double sy) {}
+
+    /** A pixel of several samples starts a pass over them, each traced to within {@code tolerance} of exact. */
+    void probePass(double tolerance) {}
+
+    /** The next ray of the chain (the camera ray, then mirror rays) is o + t·d. */
+    void probeRay(double ox, double oy, double oz, double dx, double dy, double dz) {}
 
     /**
      * The ray met {@code hit} at point x with the geometric and shading normals g and n (turned
@@ -281,11 +372,46 @@ class Tracer {
     /** The last light's specular term, as added to the colour, with n·h. */
     void probeSpecular(double nh, double r, double g, double b) {}
 
-    /** The ray's colour: the sum (r, g, b) before clamping and the clamped colour in out. */
-    void probeColour(double r, double g, double b, double[] out) {}
+    /**
+     * The chain is complete and {@link #chain} holds its levels; {@code cut}: it stopped
+     * because the rest could no longer change what was asked ({@link MirrorChain#settled}).
+     */
+    void probeChain(boolean cut) {}
 
-    /** The primary ray about to be traced is the sample at image position (sx, sy). */
-    void probeSample(double sx, double sy) {}
+    /**
+     * The point of the smooth surface that the last hit's curved triangle implies over its
+     * hit point P = (x, y, z), into corners[9..11] (Hanika, "Hacking the Shadow Terminator",
+     * Ray Tracing Gems II, ch. 4): the barycentric blend of P's projections onto the tangent
+     * planes of the three corners, each projection taken only where it moves P outwards,
+     *
+     * <pre>
+     * P' = P + Σ_i w_i · max(0, (V_i − P)·n_i) · n_i
+     * </pre>
+     *
+     * with world corners V_i and unit world corner normals n_i, turned to the side the ray
+     * came from. Over a convex patch P' lies near the surface the normals describe, about as
+     * far outside the facet as the facet lies inside it; over a concave one P stays.
+     * Corners, normals and P are all world space, so a non-uniform CMT or instance bends the
+     * tangent planes with the mesh.
+     */
+    private void smoothSurface(double x, double y, double z, boolean outside) {
+        final double[] n = triangleNormals, v = corners;
+        s.geometry.triangleCorners(hit.instance, hit.index, v, 0);
+        double side = outside ? 1 : -1;
+        double mx = 0, my = 0, mz = 0; // P' − P
+        for (int k = 0; k < 3; k++) {
+            double nx = side * n[3 + 3 * k], ny = side * n[4 + 3 * k], nz = side * n[5 + 3 * k];
+            double rise = (v[3 * k] - x) * nx + (v[3 * k + 1] - y) * ny + (v[3 * k + 2] - z) * nz;
+            if (rise <= 0) continue; // P is on or above corner k's tangent plane
+            double w = (k == 0 ? hit.wa : k == 1 ? hit.wb : hit.wc) * rise;
+            mx += w * nx;
+            my += w * ny;
+            mz += w * nz;
+        }
+        v[9] = x + mx;
+        v[10] = y + my;
+        v[11] = z + mz;
+    }
 
     /** max(1, |o|∞, |x|∞): x = o + t·d is accurate to a few ulps of this (RTS-SPEC §5). */
     private static double magnitude(double ox, double oy, double oz, double x, double y, double z) {
@@ -307,9 +433,5 @@ class Tracer {
             if (n == 0) return r;
             b *= b;
         }
-    }
-
-    private static double clamp(double c) {
-        return c > 1 ? 1 : c > 0 ? c : 0; // NaN → 0
     }
 }

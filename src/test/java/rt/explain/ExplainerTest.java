@@ -17,6 +17,7 @@ import rt.parse.ReadResult;
 import rt.parse.SceneReader;
 import rt.parse.SourceInput;
 import rt.render.Mode;
+import rt.render.Renderer;
 import rt.render.RenderOptions;
 
 /** What an explanation says, on scenes built so that the answer is known. */
@@ -151,30 +152,30 @@ class ExplainerTest {
     }
 
     /** Two facing parallel mirrors, the camera between them looking along their normal. */
-    static String corridor(String ks) {
-        return lines("se x x x 1000 1",
+    static String corridor(String ka, String ks) {
+        return lines("se x x x 5000 1",
                 "vv 0 0 0 0 0 -1", "cc 0",
-                "am 0.1 0.1 0.1",
+                "am " + ka,
                 "sm " + ks + " 1",
                 "vv 0 0 -1 0 0 1", "ps 1",
                 "vv 0 0 1 0 0 -1", "ps 2");
     }
 
     @Test
-    void aChainEndsAtTheBoundOrByTheStopRule() {
-        Ray r = primary(explain(corridor("1 1 1"), REFERENCE, 256, 256));
-        int depth = 0;
-        while (r.reflection() != null) {
-            r = r.reflection();
-            depth++;
-        }
-        assertThat(depth).isEqualTo(64);
-        assertThat(r.noReflection()).isEqualTo("the bound of 64 bounces reached");
+    void aChainEndsAtTheBoundOrWhereItsRestCannotChangeTheBytes() {
+        // black perfect mirrors: nothing ever settles the colour, so the hard bound ends the chain
+        Ray r = primary(explain(corridor("0 0 0", "1 1 1"), REFERENCE, 256, 256));
+        while (r.reflection() != null) r = r.reflection();
+        assertThat(r.depth()).isEqualTo(Renderer.MAX_MIRROR_DEPTH);
+        assertThat(r.noReflection()).isEqualTo("the bound of " + Renderer.MAX_MIRROR_DEPTH + " bounces reached");
 
-        Ray faint = primary(explain(corridor("0.02 0.02 0.02"), REFERENCE, 256, 256));
-        while (faint.reflection() != null) faint = faint.reflection();
-        assertThat(faint.depth()).isEqualTo(3); // weights 1, 0.02, 4e-4, 8e-6: the next would be 1.6e-7
-        assertThat(faint.noReflection()).startsWith("stop rule:");
+        // grey mirrors: 0.1 per bounce, clamped to 1 after ten; the rest can change nothing then
+        PixelExplanation white = explain(corridor("0.1 0.1 0.1", "1 1 1"), REFERENCE, 256, 256);
+        assertThat(white.rgb()).isEqualTo(0xffffff);
+        Ray grey = primary(white);
+        while (grey.reflection() != null) grey = grey.reflection();
+        assertThat(grey.depth()).isBetween(9L, 12L);
+        assertThat(grey.noReflection()).startsWith("the rest of the mirror chain can add at most");
     }
 
     @Test

@@ -2,11 +2,10 @@ package rt.tools;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.BufferedReader;
+import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.PrintStream;
-import java.io.StringReader;
 import java.io.StringWriter;
 import java.nio.charset.StandardCharsets;
 import java.util.HashMap;
@@ -15,7 +14,7 @@ import org.junit.jupiter.api.Test;
 import rt.accel.SceneGeometry;
 import rt.parse.ReadResult;
 import rt.parse.SceneReader;
-import rt.scene.Triangle;
+import rt.scene.Triangles;
 import rt.scene.Vertices;
 
 class GeneratorsTest {
@@ -42,12 +41,13 @@ class GeneratorsTest {
     @Test
     void tessellatedSphereIsClosedWithTrueNormals() {
         ReadResult r = read(generate("sphere", "5000"));
-        var triangles = r.scene().root().surfaces().stream().filter(s -> s instanceof Triangle).map(s -> (Triangle) s).toList();
-        assertThat(triangles.size()).isBetween(4000, 6000);
+        assertThat(r.scene().root().triangles()).hasSize(1);
+        Triangles triangles = r.scene().root().triangles().get(0);
+        assertThat(triangles.count()).isBetween(4000, 6000);
         Vertices v = r.scene().vertices();
         Map<Long, Integer> edges = new HashMap<>();
-        for (Triangle t : triangles) {
-            int[] c = {t.a(), t.b(), t.c()};
+        for (int t = 0; t < triangles.count(); t++) {
+            int[] c = {triangles.corner(t, 0), triangles.corner(t, 1), triangles.corner(t, 2)};
             for (int k = 0; k < 3; k++) {
                 int p = c[k], q = c[(k + 1) % 3];
                 edges.merge(((long) Math.min(p, q) << 32) | Math.max(p, q), 1, Integer::sum);
@@ -56,8 +56,8 @@ class GeneratorsTest {
                 assertThat(v.direction(p).minus(v.position(p)).length()).isLessThan(1e-5);
             }
             // wound outwards: the facet normal points away from the centre
-            var a = v.position(t.a());
-            assertThat(v.position(t.b()).minus(a).cross(v.position(t.c()).minus(a)).dot(a)).isPositive();
+            var a = v.position(c[0]);
+            assertThat(v.position(c[1]).minus(a).cross(v.position(c[2]).minus(a)).dot(a)).isPositive();
         }
         assertThat(edges.values()).allMatch(n -> n == 2); // closed: every edge shared by exactly two triangles
     }
@@ -96,11 +96,14 @@ class GeneratorsTest {
     }
 
     static String convert(String obj) throws IOException {
-        ObjToRts c = new ObjToRts();
-        c.read(new BufferedReader(new StringReader(obj)));
+        return convert(obj, new Warnings(new PrintStream(new ByteArrayOutputStream())));
+    }
+
+    static String convert(String obj, Warnings warnings) throws IOException {
+        ObjMesh m = ObjReader.read(new ByteArrayInputStream(obj.getBytes(StandardCharsets.UTF_8)), "test.obj", warnings);
         StringWriter w = new StringWriter();
         SceneText s = new SceneText(w);
-        c.write(s);
+        ObjToRts.write(new ObjModel(m, new rt.scene.Material[m.materialNames.size()]), "test.obj", s, warnings);
         s.flush();
         return w.toString();
     }
@@ -140,11 +143,10 @@ class GeneratorsTest {
     @Test
     void objNormalsAndNegativeIndicesAreKept() throws IOException {
         String obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nf -3/1/1 -2/1/1 -1/1/1\nf 1//1 2//1 3//1 9//1\n";
-        ObjToRts c = new ObjToRts();
-        c.read(new BufferedReader(new StringReader(obj)));
-        assertThat(c.triangleCount()).isEqualTo(1);
-        assertThat(c.skippedFaces()).isEqualTo(1); // vertex 9 does not exist
-        ReadResult r = read(convert(obj));
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        ReadResult r = read(convert(obj, new Warnings(new PrintStream(err))));
+        assertThat(r.scene().root().triangleCount()).isEqualTo(1);
+        assertThat(err.toString()).contains("test.obj:7: warning: f: corner '9//1' refers to a vertex not defined (9; 3 so far)");
         assertThat(r.scene().vertices().direction(0)).isEqualTo(new rt.math.Vec3(0, 0, 1));
     }
 }
