@@ -34,4 +34,7 @@ public record Material(Vec3 ambient, Vec3 diffuse, Vec3 specular, double exponen
     public Material withSpecular(Vec3 c, double p, int line) {
         return new Material(ambient, diffuse, c, p, ambientLine, diffuseLine, line);
     }
+
+    /** The same values as if set by no line: for comparing what surfaces look like, not where it was said. */
+    public Material withoutLines() { return new Material(ambient, diffuse, specular, exponent); }
 }

@@ -182,13 +182,14 @@ final class StagedScenes {
     }
 
     /** One triangle of a scene's top level, as the tests look at it. */
+    /** A triangle of a staged scene; its material's values only (the am/dm/sm lines that set them are left out). */
     record Triangle(int a, int b, int c, Material material, int line) {}
 
     static List<Triangle> triangles(Scene s) {
         List<Triangle> t = new ArrayList<>();
         for (Triangles tr : s.root().triangles()) {
             for (int i = 0; i < tr.count(); i++) {
-                t.add(new Triangle(tr.corner(i, 0), tr.corner(i, 1), tr.corner(i, 2), s.materials().get(tr.material(i)), tr.line(i)));
+                t.add(new Triangle(tr.corner(i, 0), tr.corner(i, 1), tr.corner(i, 2), s.materials().get(tr.material(i)).withoutLines(), tr.line(i)));
             }
         }
         return t;
