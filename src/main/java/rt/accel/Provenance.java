@@ -23,13 +23,21 @@ public final class Provenance {
      * material in force there, and the instances that placed it, outermost first (empty at
      * the top level).
      */
-    public record Source(String type, int line, Material material, List<Instance> placedBy) {}
+    public record Source(String type, int line, Material material, List<Placed> placedBy) {}
 
-    /** A placement chain, innermost instance first, sharing its outer part with its siblings. */
-    record Chain(Instance instance, Chain outer) {
-        static List<Instance> list(Chain c) {
-            List<Instance> out = new ArrayList<>();
-            for (; c != null; c = c.outer) out.add(c.instance);
+    /** One model instance on the way to a primitive: the model's name and the line that placed it. */
+    public record Placed(String model, int line) {}
+
+    /**
+     * A placement chain, innermost instance first, sharing its outer part with its siblings;
+     * names and lines only, so that it keeps no model of the scene alive.
+     */
+    record Chain(Placed placed, Chain outer) {
+        Chain(Instance i, Chain outer) { this(new Placed(i.name(), i.line()), outer); }
+
+        static List<Placed> list(Chain c) {
+            List<Placed> out = new ArrayList<>();
+            for (; c != null; c = c.outer) out.add(c.placed);
             Collections.reverse(out);
             return List.copyOf(out);
         }

@@ -23,14 +23,10 @@ import rt.render.RenderOptions;
 import rt.render.Renderer;
 import rt.render.ShadingProbe;
 import rt.scene.Camera;
-import rt.scene.Instance;
 import rt.scene.Light;
 import rt.scene.Material;
-import rt.scene.Plane;
 import rt.scene.Scene;
 import rt.scene.Settings;
-import rt.scene.Sphere;
-import rt.scene.Surface;
 
 /**
  * Explains pixels of a scene: for any pixel, view and sampling, the ray tree behind its
@@ -44,7 +40,9 @@ import rt.scene.Surface;
  * and acceleration structure); then {@link #explain} any pixel of any view. Not thread-safe.
  */
 public final class Explainer {
-    private final Scene scene;
+    private final Camera camera;
+    private final List<Light> lights;
+    private final Settings settings;
     private final SourceMap sources;
     private final RenderOptions options;
     private final Renderer renderer;
@@ -56,10 +54,21 @@ public final class Explainer {
 
     /** {@code options}: the render's mode, sampling and (for {@link #explain(int, int)}) size. */
     public Explainer(Scene scene, SourceMap sources, RenderOptions options) {
-        this.scene = scene;
+        this(Renderer.explaining(scene, options), scene, sources);
+    }
+
+    /**
+     * Explains the renders of {@code renderer}, made {@link Renderer#explaining} from
+     * {@code scene}, whose lights, settings and camera this keeps (not the scene itself).
+     */
+    public Explainer(Renderer renderer, Scene scene, SourceMap sources) {
+        if (renderer.geometry().provenance() == null) throw new IllegalArgumentException("not an explaining renderer");
+        this.camera = scene.camera();
+        this.lights = List.copyOf(scene.lights());
+        this.settings = scene.settings();
         this.sources = sources;
-        this.options = options;
-        this.renderer = Renderer.explaining(scene, options);
+        this.options = renderer.options();
+        this.renderer = renderer;
         this.geometry = renderer.geometry();
         this.provenance = geometry.provenance();
     }
@@ -68,7 +77,7 @@ public final class Explainer {
 
     /** Pixel (x, y) of the render with the scene's camera, at the options' size and samples per pixel. */
     public PixelExplanation explain(int x, int y) {
-        return explain(scene.camera(), options.width(), options.height(), options.samples(), x, y);
+        return explain(camera, options.width(), options.height(), options.samples(), x, y);
     }
 
     /** Pixel (x, y) of a render with this camera, size and samples per pixel (the most, when adaptive). */
@@ -102,7 +111,7 @@ public final class Explainer {
 
     private SourceRef source(Provenance.Source s) {
         List<Placement> placed = new ArrayList<>();
-        for (Instance i : s.placedBy()) placed.add(new Placement(i.name(), line(i.line())));
+        for (Provenance.Placed i : s.placedBy()) placed.add(new Placement(i.model(), line(i.line())));
         return new SourceRef(s.type(), line(s.line()), placed);
     }
 
@@ -152,7 +161,7 @@ public final class Explainer {
             Provenance.Source src = provenance.of(hit.kind, hit.index, hit.instance);
             r.hit = new Hit(source(src), hit.t, point, geometricNormal, normal, curved,
                     triangle ? new Vec3(hit.wa, hit.wb, hit.wc) : null, outside, material(material, src.material()));
-            for (Light l : scene.lights()) r.lights.add(new LightBuilder(l));
+            for (Light l : lights) r.lights.add(new LightBuilder(l));
         }
 
         /** The values the renderer used (its material table) and the lines that set them. */
@@ -230,7 +239,7 @@ public final class Explainer {
 
         /** Why no mirror ray left this hit, in the terms of RTS-SPEC §3 and §5. */
         private String noReflection() {
-            long m = scene.settings().mirrorDepth(), limit = Math.min(m, Renderer.MAX_MIRROR_DEPTH);
+            long m = settings.mirrorDepth(), limit = Math.min(m, Renderer.MAX_MIRROR_DEPTH);
             Vec3 ks = hit.material().ks();
             if (depth >= limit) {
                 if (m == 0) return "mirror reflection is off (m = 0)";
@@ -263,7 +272,7 @@ public final class Explainer {
         }
 
         private String note(boolean faces) {
-            Settings st = scene.settings();
+            Settings st = settings;
             if (!considered) {
                 if (light.intensity() == 0) return "intensity 0: it lights nothing";
                 if (!st.diffuse() && !st.specular()) return "diffuse and specular are both off (se): only the ambient term counts";

@@ -19,8 +19,10 @@ import rt.watch.Snapshot;
  * whether a save is shown ({@link #reasonNotShown}).
  *
  * @param scene null when the input could not be read, or once the scene has been compiled ({@link #withoutScene})
+ * @param sources how messages name the input's lines (for explanations of pixels); null when unreadable
  */
-record Reading(Scene scene, List<Message> messages, int errors, int warnings, boolean readable, boolean hasSurfaces) {
+record Reading(Scene scene, List<Message> messages, int errors, int warnings, boolean readable, boolean hasSurfaces,
+        SourceMap sources) {
     Reading {
         messages = List.copyOf(messages);
     }
@@ -44,11 +46,11 @@ record Reading(Scene scene, List<Message> messages, int errors, int warnings, bo
             String line = input.line(sources.name(d.line()), sources.localLine(d.line())).orElse("");
             messages.add(new Message(d.severity(), sources.locate(d.line()), d.format(sources), line));
         }
-        return new Reading(result.scene(), messages, errors, messages.size() - errors, true, hasSurfaces(result.scene()));
+        return new Reading(result.scene(), messages, errors, messages.size() - errors, true, hasSurfaces(result.scene()), sources);
     }
 
     /** A scene given directly (tests, harnesses): no messages. */
-    static Reading of(Scene scene) { return new Reading(scene, List.of(), 0, 0, true, hasSurfaces(scene)); }
+    static Reading of(Scene scene) { return new Reading(scene, List.of(), 0, 0, true, hasSurfaces(scene), SourceMap.standardInput()); }
 
     /** A file that could not be read. */
     static Reading unreadable(IOException problem) {
@@ -59,7 +61,7 @@ record Reading(Scene scene, List<Message> messages, int errors, int warnings, bo
     /** An input that could not be turned into a scene, for the reason {@code why}, about {@code what} (a file's name). */
     static Reading failed(String what, String why) {
         Message m = new Message(Diagnostic.Severity.ERROR, what, what + ": error: " + why, "");
-        return new Reading(null, List.of(m), 1, 0, false, false);
+        return new Reading(null, List.of(m), 1, 0, false, false, null);
     }
 
     private static boolean hasSurfaces(Scene s) { return !s.root().surfaces().isEmpty() || !s.root().instances().isEmpty(); }
@@ -90,7 +92,7 @@ record Reading(Scene scene, List<Message> messages, int errors, int warnings, bo
     }
 
     /** The same reading without its scene: what the window keeps once the scene is compiled. */
-    Reading withoutScene() { return new Reading(null, messages, errors, warnings, readable, hasSurfaces); }
+    Reading withoutScene() { return new Reading(null, messages, errors, warnings, readable, hasSurfaces, sources); }
 
     /** "1 error, 2 warnings", "" when there are none. */
     String counts() {

@@ -26,6 +26,8 @@ final class ViewPanel extends JComponent {
     private Frame frame;
     private BufferedImage image;
     private boolean reported;
+    /** The pixel being explained, ringed on the picture; x = −1: none. */
+    private int markX = -1, markY;
 
     ViewPanel(int width, int height) {
         setPreferredSize(new Dimension(width, height));
@@ -51,6 +53,13 @@ final class ViewPanel extends JComponent {
         else repaint();
     }
 
+    /** Rings pixel (x, y) of the view (the one explained beside it); x = −1: no ring. */
+    void mark(int x, int y) {
+        markX = x;
+        markY = y;
+        repaint();
+    }
+
     @Override
     protected void paintComponent(Graphics g) {
         draw((Graphics2D) g);
@@ -68,6 +77,12 @@ final class ViewPanel extends JComponent {
         if (image == null) return;
         g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR);
         g.drawImage(image, 0, 0, frame.width(), frame.height(), null);
+        if (markX >= 0) { // a ring in two colours, visible on any picture, the pixel itself left uncovered
+            g.setColor(java.awt.Color.BLACK);
+            g.drawOval(markX - 7, markY - 7, 14, 14);
+            g.setColor(java.awt.Color.YELLOW);
+            g.drawOval(markX - 6, markY - 6, 12, 12);
+        }
     }
 
     /** What the panel shows now, painted into an image of its size (for tests and the screenshot). */

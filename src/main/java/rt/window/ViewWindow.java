@@ -2,6 +2,8 @@ package rt.window;
 
 import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.IOException;
@@ -10,9 +12,13 @@ import java.lang.reflect.InvocationTargetException;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.atomic.AtomicLong;
 import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import javax.swing.WindowConstants;
+import rt.explain.PixelExplanation;
 import rt.parse.ReadResult;
 import rt.render.Image;
 import rt.render.RenderOptions;
@@ -26,7 +32,10 @@ import rt.window.ProgressiveRenderer.View;
  * rendered progressively by a {@link ProgressiveRenderer}, and, when the scene came from
  * FILEs, follows them ({@link SceneFollower}): each save is rendered from the view the user
  * is at, unless its camera line changed. The scene's messages are listed below the picture.
- * All state but the latch lives on the event dispatch thread. With
+ * A click on the picture explains that pixel in a panel beside it ({@link ExplainPanel}),
+ * as {@code rt --explain X,Y} would for this view; the panel follows the view and the scene
+ * (a move or a save explains the same place again). All state but the latch and the
+ * explaining thread's generation lives on the event dispatch thread. With
  * {@code -Drt.window.timings=true} every shown frame's latency (request to painted) goes to
  * standard error.
  */
@@ -48,6 +57,13 @@ public final class ViewWindow {
     private View requested;
     private long lastFullMillis = -1;
     private String note = "";
+    private final ExplainPanel explainPanel = new ExplainPanel(this::closeExplanation);
+    /** The clicked point of the view, or x = −1: nothing to explain. */
+    private int pickX = -1, pickY;
+    /** The latest explanation asked for: older ones still running are dropped. */
+    private final AtomicLong explainGeneration = new AtomicLong();
+    private ExecutorService explaining; // one thread (an Explainer is not thread-safe), made at the first click
+    private String explained = "";      // the explanation's headline, for the title
 
     private ViewWindow(SceneVersion first, RenderOptions o, Path saveDir, PrintStream out, PrintStream err) {
         this.saveDir = saveDir;
@@ -62,6 +78,12 @@ public final class ViewWindow {
         window.setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
         layout = new WindowLayout(window, panel);
         KeyBindings.install(panel, this);
+        panel.addMouseListener(new MouseAdapter() {
+            @Override
+            public void mousePressed(MouseEvent e) {
+                if (javax.swing.SwingUtilities.isLeftMouseButton(e)) pick(e.getX(), e.getY());
+            }
+        });
         panel.addComponentListener(new ComponentAdapter() {
             @Override
             public void componentResized(ComponentEvent e) { requestRender(); }
@@ -71,6 +93,7 @@ public final class ViewWindow {
             public void windowClosed(WindowEvent e) {
                 progressive.close();
                 if (follower != null) follower.close();
+                if (explaining != null) explaining.shutdownNow();
                 closed.countDown();
             }
         });
@@ -147,6 +170,7 @@ public final class ViewWindow {
     MessagesPanel messages() { return messages; }
     WindowLayout layout() { return layout; }
     SceneVersion sceneVersion() { return version; }
+    ExplainPanel explainPanel() { return explainPanel; }
 
     /** Whether {@code f} is of the latest request and of the scene version rendered now (tests check what is painted). */
     boolean isLatest(Frame f) { return progressive.isCurrent(f) && f.scene() == version.number(); }
@@ -208,7 +232,67 @@ public final class ViewWindow {
         if (v.equals(requested)) return;
         requested = v;
         progressive.request(v);
+        explainPicked();
         updateTitle();
+    }
+
+    /** A click at (x, y) of the view: explain that pixel. */
+    void pick(int x, int y) {
+        if (x < 0 || y < 0 || x >= panel.getWidth() || y >= panel.getHeight()) return;
+        pickX = x;
+        pickY = y;
+        explainPicked();
+    }
+
+    /**
+     * Explains the picked pixel of the view requested now, on the explaining thread, and shows
+     * it beside the view unless a newer view, scene or click has come meanwhile. The pixel
+     * is explained as the PNG of this view renders it: the options' samples, not the preview's.
+     */
+    private void explainPicked() {
+        if (pickX < 0 || requested == null) return;
+        View v = requested;
+        SceneVersion sv = version;
+        int x = Math.min(pickX, v.width() - 1), y = Math.min(pickY, v.height() - 1);
+        long gen = explainGeneration.incrementAndGet();
+        panel.mark(x, y);
+        explainPanel.working(x, y);
+        layout.setBeside(explainPanel);
+        if (explaining == null) {
+            explaining = Executors.newSingleThreadExecutor(r -> {
+                Thread t = new Thread(r, "rt-explain");
+                t.setDaemon(true);
+                return t;
+            });
+        }
+        explaining.execute(() -> {
+            if (explainGeneration.get() != gen) return; // a newer one is queued
+            PixelExplanation e;
+            try {
+                e = sv.explainer().explain(v.camera(), v.width(), v.height(), sv.renderer().options().samples(), x, y);
+            } catch (RuntimeException | OutOfMemoryError failed) {
+                SwingUtilities.invokeLater(() -> {
+                    if (explainGeneration.get() == gen) explainPanel.failed(x, y, "cannot explain it: " + failed);
+                });
+                return;
+            }
+            SwingUtilities.invokeLater(() -> {
+                if (explainGeneration.get() != gen || isClosed()) return;
+                explainPanel.show(e);
+                explained = ExplainPanel.headline(e);
+                updateTitle();
+            });
+        });
+    }
+
+    private void closeExplanation() {
+        pickX = -1;
+        explainGeneration.incrementAndGet();
+        explained = "";
+        panel.mark(-1, -1);
+        layout.setBeside(null);
+        updateTitle();
+        panel.requestFocusInWindow();
     }
 
     private void shown(Frame f, long shownNanos) {
@@ -230,8 +314,9 @@ public final class ViewWindow {
         if (notShown != null) problems = "save not shown: " + problems;
         int w = requested == null ? panel.getWidth() : requested.width(), h = requested == null ? panel.getHeight() : requested.height();
         // ASCII separators: simple window managers' title fonts lack the dashes
-        window.setTitle(String.format(Locale.ROOT, "rt | %s%s | %dx%d | full frame %s | step %.3g%s",
-                problems, state, w, h, lastFullMillis < 0 ? "-" : lastFullMillis + " ms", nav.step(), note));
+        window.setTitle(String.format(Locale.ROOT, "rt | %s%s | %dx%d | full frame %s | step %.3g%s%s",
+                problems, state, w, h, lastFullMillis < 0 ? "-" : lastFullMillis + " ms", nav.step(),
+                explained.isEmpty() ? "" : " | " + explained, note));
     }
 
     /** Ctrl+S: writes what is shown as rt-view-N.png and prints the scene lines for this view. */
