@@ -17,8 +17,8 @@ import java.util.Arrays;
  * </pre>
  */
 public class TwoBuilds {
-    private record Build(Object renderer, Method render, Object camera) {
-        void render() throws Exception { render.invoke(renderer, camera); }
+    private record Build(Object renderer, Method renderMethod, Object camera) {
+        void render() throws Exception { renderMethod.invoke(renderer, camera); }
     }
 
     private static Build load(String jar, String scene, int w, int h, int spp, int threads) throws Exception {
