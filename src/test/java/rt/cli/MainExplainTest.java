@@ -86,9 +86,12 @@ class MainExplainTest {
     }
 
     @Test
-    void explainWithAWindowOrAnUnknownFormatIsAUsageError() throws IOException {
+    void explainWithAWindowOrAnOutputDirOrAnUnknownFormatIsAUsageError() throws IOException {
         assertThat(run("--window", "--explain", "1,1", scene().toString())).isEqualTo(ExitCode.USAGE);
         assertThat(err.toString()).contains("cannot be used with --window");
+        assertThat(run("--output-dir", tmp.resolve("out").toString(), "--explain", "1,1", scene().toString())).isEqualTo(ExitCode.USAGE);
+        assertThat(err.toString()).contains("--explain writes an explanation, not images; it cannot be used with --output-dir");
+        assertThat(tmp.resolve("out")).doesNotExist();
         assertThat(run("--explain", "1,1", "--explain-format", "xml", scene().toString())).isEqualTo(ExitCode.USAGE);
         assertThat(err.toString()).contains("--explain-format must be text or json");
     }
