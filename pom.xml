@@ -76,6 +76,12 @@
         <version>3.5.2</version>
         <!-- no forced java.awt.headless: the window test needs the display when there is one
              (DISPLAY set, e.g. Xvfb); without DISPLAY the JVM is headless by itself and it is skipped -->
+        <configuration>
+          <systemPropertyVariables>
+            <!-- the tests explain pixels in the same JVM as they render: the tracer's probe hooks compiled in -->
+            <rt.probes>true</rt.probes>
+          </systemPropertyVariables>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

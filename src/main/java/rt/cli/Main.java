@@ -170,6 +170,7 @@ public final class Main implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         if (threads < 1) return usage("--threads must be at least 1");
+        if (window || !explain.isEmpty()) Renderer.enableProbes(); // before anything renders: a plain render keeps them compiled out
         int spp = samples != null ? samples : adaptive ? DEFAULT_ADAPTIVE_SAMPLES : 1;
         if (spp < 1) return usage("--spp must be at least 1");
         if (threshold != null && (!(threshold >= 0) || Double.isInfinite(threshold))) {

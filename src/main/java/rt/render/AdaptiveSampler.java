@@ -125,11 +125,11 @@ final class AdaptiveSampler {
         level[p] = 0;
         Renderer.PixelSampler sampler = new Renderer.PixelSampler(camera, width, height, 1, tracer);
         double[] cell = new double[2];
-        tracer.probePass(SAMPLE_TOLERANCE);
+        if (Tracer.PROBES) tracer.probePass(SAMPLE_TOLERANCE);
         refine(p, true, sampler, cell);
         for (int l = 1; l <= top; l++) refine(p, false, sampler, cell);
         if (unsettled(p)) {
-            tracer.probePass(MirrorChain.RESOLUTION);
+            if (Tracer.PROBES) tracer.probePass(MirrorChain.RESOLUTION);
             retrace(p, sampler, cell);
         }
         for (int c = 0; c < 3; c++) {

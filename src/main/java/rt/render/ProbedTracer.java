@@ -7,9 +7,8 @@ import rt.math.Vec3;
 
 /**
  * A {@link Tracer} whose hooks report to a {@link ShadingProbe}: the same shading code, so
- * the probe sees exactly what the render computes. Loading this class makes the hooks of
- * {@code Tracer} polymorphic, so only an explaining process (or a window once it has
- * explained a pixel) ever has it loaded.
+ * the probe sees exactly what the render computes. Only a process whose probes are on
+ * ({@link Renderer#enableProbes}) can make one.
  */
 final class ProbedTracer extends Tracer {
     /** At most this many surfaces reported as left out by a shadow ray's tMin. */
@@ -21,6 +20,10 @@ final class ProbedTracer extends Tracer {
 
     ProbedTracer(SceneData s, ShadingProbe probe) {
         super(s);
+        if (!PROBES) {
+            throw new IllegalStateException("the probes are compiled out of this process: call Renderer.enableProbes()"
+                    + " before the first render (or run with -D" + Renderer.PROBES_PROPERTY + "=true)");
+        }
         this.probe = probe;
     }
 
@@ -45,8 +48,9 @@ final class ProbedTracer extends Tracer {
         probe.light(s.lightSource[light], new Vec3(lx, ly, lz), nl);
     }
 
-    @Override void probeShadowRay(double ox, double oy, double oz, double dx, double dy, double dz,
-            double tMin, double tMax, boolean occluded) {
+    /** The shadow ray o + t·d, t in (tMin, tMax), towards the last light: the render's verdict, reported with its occluder. */
+    @Override boolean occluded(double ox, double oy, double oz, double dx, double dy, double dz, double tMin, double tMax) {
+        boolean occluded = super.occluded(ox, oy, oz, dx, dy, dz, tMin, tMax);
         // The same intersector, so the same sphere is skipped as for the verdict itself; the
         // shading code reads neither its ray nor the hit record after a shadow ray.
         Hit occluder = new Hit();
@@ -59,6 +63,7 @@ final class ProbedTracer extends Tracer {
             from = h.t;
         }
         probe.shadowRay(new Vec3(ox, oy, oz), new Vec3(dx, dy, dz), tMin, tMax, occluded, occluder, excluded);
+        return occluded;
     }
 
     @Override void probeDiffuse(double r, double g, double b) { probe.diffuse(new Vec3(r, g, b)); }

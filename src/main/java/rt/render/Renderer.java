@@ -66,6 +66,16 @@ public final class Renderer {
         return new PixelReplay(data, options, camera, width, height, samples);
     }
 
+    /** The system property that turns the shading probes on (see {@link #enableProbes}). */
+    public static final String PROBES_PROPERTY = "rt.probes";
+
+    /**
+     * Makes this process able to explain pixels ({@link #replay}): the tracer's probe hooks
+     * are compiled in. Call before the first render: a process that renders without it has
+     * the hooks compiled out (it costs the render nothing) and cannot explain.
+     */
+    public static void enableProbes() { System.setProperty(PROBES_PROPERTY, "true"); }
+
     public RenderOptions options() { return options; }
     /** Spheres, placed triangles (every instance's copies) and planes. */
     public long primitiveCount() {
@@ -256,7 +266,7 @@ public final class Renderer {
             }
             double r, g, b;
             for (double tolerance = firstTolerance; ; tolerance = MirrorChain.RESOLUTION) {
-                tracer.probePass(tolerance);
+                if (Tracer.PROBES) tracer.probePass(tolerance);
                 r = g = b = 0;
                 double sr = 0, sg = 0, sb = 0; // how much more the chains' unfollowed rests could add
                 for (int k = 0; k < samples; k++) {
@@ -279,7 +289,7 @@ public final class Renderer {
 
         /** The colour of the ray through image position (sx, sy) as a pixel's one sample, into {@link #colour}. */
         void sample(double sx, double sy) {
-            tracer.probeSample(sx, sy);
+            if (Tracer.PROBES) tracer.probeSample(sx, sy);
             double px = sx / width - 0.5;
             double py = -((double) height / width) * (sy / height - 0.5);
             tracer.tracePrimary(ex, ey, ez,
@@ -291,7 +301,7 @@ public final class Renderer {
          * colour[0..2], within {@code tolerance} of exact; colour[3..5] how much more it could be.
          */
         void sample(double sx, double sy, double tolerance) {
-            tracer.probeSample(sx, sy);
+            if (Tracer.PROBES) tracer.probeSample(sx, sy);
             double px = sx / width - 0.5;
             double py = -((double) height / width) * (sy / height - 0.5);
             tracer.tracePrimary(ex, ey, ez,

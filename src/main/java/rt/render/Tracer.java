@@ -21,8 +21,10 @@ import rt.accel.SceneGeometry;
  *
  * <p>The {@code probe…} methods are empty hooks at the steps of that computation, which
  * {@link ProbedTracer} overrides to explain a pixel with the very arithmetic that renders
- * it. While no subclass is loaded (any render that explains nothing), HotSpot's
- * class-hierarchy analysis inlines them to nothing: the render pays no test per ray.
+ * it. Each call is guarded by {@link #PROBES}, a constant: in a process that only renders
+ * the JIT drops the calls while compiling, as it drops a disabled {@code assert}, so the
+ * render's machine code is that of a tracer without hooks (even inlined to nothing, the
+ * calls cost 0.6 % more instructions: docs/explain.md).
  */
 class Tracer {
     /** Shadow rays in reference mode ignore occluders this close (in segment parameter), as the course's solution did. */
@@ -35,6 +37,12 @@ class Tracer {
      * reproduced as well as with 1e-9.
      */
     static final double RELATIVE_OFFSET = 0x1p-40;
+    /**
+     * Whether the probe hooks are called: the system property {@value Renderer#PROBES_PROPERTY}
+     * as it is when this class is first used ({@link Renderer#enableProbes}); only a process
+     * that explains pixels (--explain, --window, the tests) sets it.
+     */
+    static final boolean PROBES = Boolean.getBoolean(Renderer.PROBES_PROPERTY);
 
     final SceneData s;
     final Intersector isect;
@@ -102,7 +110,7 @@ class Tracer {
             reflect();
         }
         nonFiniteColours += chain.colour(out);
-        probeChain(cut);
+        if (PROBES) probeChain(cut);
         if (out.length > 3) {
             for (int c = 0; c < 3; c++) out[3 + c] = cut ? chain.spread(c) : 0;
         }
@@ -115,7 +123,7 @@ class Tracer {
      */
     private boolean shade() {
         final double ox = this.ox, oy = this.oy, oz = this.oz, dx = this.dx, dy = this.dy, dz = this.dz;
-        probeRay(ox, oy, oz, dx, dy, dz);
+        if (PROBES) probeRay(ox, oy, oz, dx, dy, dz);
         isect.ignoreSphere(fromSphere);
         if (!isect.nearest(ox, oy, oz, dx, dy, dz, 0, Double.POSITIVE_INFINITY, hit)) return false;
         final double t = hit.t;
@@ -201,7 +209,7 @@ class Tracer {
         final double ambient = s.ambient;
         double r = m[mo] * ambient, gr = m[mo + 1] * ambient, b = m[mo + 2] * ambient;
         final double ksr = m[mo + 6], ksg = m[mo + 7], ksb = m[mo + 8];
-        probeHit(hit, x, y, z, gx, gy, gz, nx, ny, nz, outside, material, r, gr, b);
+        if (PROBES) probeHit(hit, x, y, z, gx, gy, gz, nx, ny, nz, outside, material, r, gr, b);
 
         if (s.lightCount > 0 && (s.diffuse || s.specular || !s.skipWork)) { // ambient only: no loop
             double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
@@ -235,7 +243,7 @@ class Tracer {
                     lz = s.lightVector[lo + 2];
                 }
                 double nl = nx * lx + ny * ly + nz * lz;
-                probeLight(L, lx, ly, lz, nl);
+                if (PROBES) probeLight(L, lx, ly, lz, nl);
                 boolean faces = nl > 0;
                 if (!faces && s.skipWork) continue; // n·l ≤ 0: no contribution, so no shadow ray
                 if ((s.shadows || !s.skipWork)
@@ -251,7 +259,7 @@ class Tracer {
                     r += cr;
                     gr += cg;
                     b += cb;
-                    probeDiffuse(cr, cg, cb);
+                    if (PROBES) probeDiffuse(cr, cg, cb);
                 }
                 if (s.specular) {
                     double hx = lx + vx, hy = ly + vy, hz = lz + vz;
@@ -263,7 +271,7 @@ class Tracer {
                         r += cr;
                         gr += cg;
                         b += cb;
-                        probeSpecular(nh, cr, cg, cb);
+                        if (PROBES) probeSpecular(nh, cr, cg, cb);
                     }
                 }
             }
@@ -334,11 +342,13 @@ class Tracer {
         return occluded(sx, sy, sz, lx, ly, lz, 0, Double.POSITIVE_INFINITY);
     }
 
-    /** The shadow ray's query, o + t·d for t in (tMin, tMax): one place for the probe to see it. */
-    private boolean occluded(double ox, double oy, double oz, double dx, double dy, double dz, double tMin, double tMax) {
-        boolean blocked = isect.occluded(ox, oy, oz, dx, dy, dz, tMin, tMax);
-        probeShadowRay(ox, oy, oz, dx, dy, dz, tMin, tMax, blocked);
-        return blocked;
+    /**
+     * The shadow ray's query, o + t·d for t in (tMin, tMax): one place for {@link ProbedTracer}
+     * to see it, by overriding (not a hook: kept under the JIT's 35-byte limit for inlining
+     * a call that is not hot, it is inlined everywhere while no subclass is loaded).
+     */
+    boolean occluded(double ox, double oy, double oz, double dx, double dy, double dz, double tMin, double tMax) {
+        return isect.occluded(ox, oy, oz, dx, dy, dz, tMin, tMax);
     }
 
     // ---- probe hooks: empty here; see ProbedTracer ------------------------------------------
@@ -361,10 +371,6 @@ class Tracer {
 
     /** Light L (of {@link SceneData}) is towards the unit l from the hit point, with n·l = {@code nl}. */
     void probeLight(int light, double lx, double ly, double lz, double nl) {}
-
-    /** The shadow ray o + t·d, t in (tMin, tMax), towards the last light, found an occluder or not. */
-    void probeShadowRay(double ox, double oy, double oz, double dx, double dy, double dz, double tMin, double tMax,
-            boolean occluded) {}
 
     /** The last light's diffuse term, as added to the colour. */
     void probeDiffuse(double r, double g, double b) {}
