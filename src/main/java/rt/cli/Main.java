@@ -89,7 +89,7 @@ public final class Main implements Callable<Integer> {
     @Option(names = "--strict", description = "any warning or error in the input: exit 1 without writing an image")
     private boolean strict;
 
-    @Option(names = "--window", description = "show the scene in a window instead of writing a PNG: arrow keys turn, W/S/A/D move, R resets, Ctrl+S saves the view; it follows the FILEs, rendering each save (docs/window.md)")
+    @Option(names = "--window", description = "show the scene in a window instead of writing a PNG: arrow keys turn, W/S/A/D move, R resets, Ctrl+S saves the view, a click explains a pixel; it follows the FILEs, rendering each save (docs/window.md)")
     private boolean window;
 
     @Option(names = "--stats", description = "print scene, acceleration and ray statistics to standard error")
