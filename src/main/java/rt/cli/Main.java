@@ -245,6 +245,7 @@ public final class Main implements Callable<Integer> {
         if (explainPixels != null) {
             return ExplainCommand.write(read, options, explainPixels, "json".equals(explainFormat), target, err);
         }
+        CompilerChoice.forRender(options, read.scene());
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         rt.scene.Camera camera = read.scene().camera();
