@@ -65,6 +65,8 @@ public final class SceneGeometry {
     final double[] instanceToWorld, worldToInstance;
     final boolean[] instanceIdentity;
     private final long triangleCount;
+    /** Where each primitive came from, or null (the renderer's geometry records none). */
+    private final Provenance provenance;
     /** Time this took to make, the meshes' BVHs included. */
     final long buildNanos;
 
@@ -88,18 +90,30 @@ public final class SceneGeometry {
         long t = 0;
         for (int i = 0; i < instanceCount; i++) t += meshes[instanceMesh[i]].count;
         triangleCount = t;
+        provenance = b.provenance;
+        if (provenance != null) provenance.geometry = this;
     }
 
     public static SceneGeometry of(Scene scene) { return of(scene, Intersector.BVH_THRESHOLD); }
 
     /** With a BVH for every mesh of at least {@code treeAt} triangles (tests and benchmarks choose). */
-    public static SceneGeometry of(Scene scene, int treeAt) {
+    public static SceneGeometry of(Scene scene, int treeAt) { return build(scene, treeAt, null); }
+
+    /** The same geometry, also recording where each primitive came from (for explaining pixels). */
+    public static SceneGeometry withProvenance(Scene scene) {
+        return build(scene, Intersector.BVH_THRESHOLD, new Provenance(scene.materials()));
+    }
+
+    private static SceneGeometry build(Scene scene, int treeAt, Provenance provenance) {
         long start = System.nanoTime();
-        Builder b = new Builder(scene.vertices(), treeAt);
+        Builder b = new Builder(scene.vertices(), treeAt, provenance);
         for (Material m : scene.materials()) b.appendMaterial(m);
         b.add(scene.root(), Affine.IDENTITY);
         return new SceneGeometry(b, System.nanoTime() - start);
     }
+
+    /** Where each primitive came from; null unless built {@link #withProvenance}. */
+    public Provenance provenance() { return provenance; }
 
     /** Fills sphereBall for sphere i: round when the world→unit linear part L has L·Lᵀ = s²·I (to 1e-12). */
     private void ball(int i) {
@@ -389,10 +403,14 @@ public final class SceneGeometry {
         double[] instToWorld = new double[48], worldToInst = new double[48];
         boolean[] instIdentity = new boolean[4];
         int nInst;
+        final Provenance provenance;
+        /** With provenance: the instances that place the group being added, innermost first. */
+        Provenance.Chain chain;
 
-        Builder(Vertices v, int treeAt) {
+        Builder(Vertices v, int treeAt, Provenance provenance) {
             this.v = v;
             this.treeAt = treeAt;
+            this.provenance = provenance;
         }
 
         void add(Group g, Affine parent) {
@@ -411,7 +429,12 @@ public final class SceneGeometry {
                 Affine s = e.getKey();
                 instance(e.getValue(), top ? s : parent.times(s));
             }
-            for (Instance i : g.instances()) add(i.model(), top ? i.transform() : parent.times(i.transform()));
+            for (Instance i : g.instances()) {
+                Provenance.Chain outer = chain;
+                if (provenance != null) chain = new Provenance.Chain(i, outer);
+                add(i.model(), top ? i.transform() : parent.times(i.transform()));
+                chain = outer;
+            }
         }
 
         /** The meshes of model g, one per {@link Triangles} (per CMT), built when g is first placed. */
@@ -445,6 +468,7 @@ public final class SceneGeometry {
             (identity ? toWorld : toWorld.inverse()).copyInto(worldToInst, 12 * nInst);
             instIdentity[nInst] = identity;
             instMesh[nInst++] = mesh;
+            if (provenance != null) provenance.instanceChains.add(chain);
         }
 
         int material(Material m) {
@@ -475,6 +499,10 @@ public final class SceneGeometry {
             }
             unitToWorld.inverse().copyInto(sph, 12 * nSph);
             sphMat[nSph++] = material(s.material());
+            if (provenance != null) {
+                provenance.spheres.add(s);
+                provenance.sphereChains.add(chain);
+            }
         }
 
         void plane(Plane p, Affine m) {
@@ -488,6 +516,10 @@ public final class SceneGeometry {
             put(pln, 6 * nPln, q);
             put(pln, 6 * nPln + 3, n);
             plnMat[nPln++] = material(p.material());
+            if (provenance != null) {
+                provenance.planes.add(p);
+                provenance.planeChains.add(chain);
+            }
         }
 
         static void put(double[] a, int o, Vec3 p) {

@@ -150,6 +150,42 @@ final class MirrorChain {
         return nonFinite;
     }
 
+    /** The levels added since {@link #clear}. */
+    int levels() { return levels; }
+
+    /** Level k's mirror coefficient K_k in channel c. */
+    double mirror(int k, int c) { return level[6 * k + 3 + c]; }
+
+    /**
+     * What {@link #colour} computes, level by level (for explaining a pixel): into
+     * sums[3k..3k+2] level k's L_k + K_k ⊙ c_{k+1} before clamping, into colours[3k..3k+2]
+     * its clamped c_k. The same operations in the same order, so colours[0..2] is
+     * {@link #colour}'s result bit for bit (MirrorChainTest checks it).
+     */
+    void levelColours(double[] sums, double[] colours) {
+        final double[] v = level;
+        double r = 0, g = 0, b = 0;
+        for (int k = levels - 1; k >= 0; k--) {
+            int i = 6 * k;
+            double cr, cg, cb;
+            if (k == levels - 1) { // the last level: no mirror term
+                cr = v[i];
+                cg = v[i + 1];
+                cb = v[i + 2];
+            } else {
+                cr = v[i] + v[i + 3] * r;
+                cg = v[i + 1] + v[i + 4] * g;
+                cb = v[i + 2] + v[i + 5] * b;
+            }
+            sums[3 * k] = cr;
+            sums[3 * k + 1] = cg;
+            sums[3 * k + 2] = cb;
+            colours[3 * k] = r = clamp01(cr);
+            colours[3 * k + 1] = g = clamp01(cg);
+            colours[3 * k + 2] = b = clamp01(cb);
+        }
+    }
+
     private static double clamp(double v, double lo, double hi) { return v > hi ? hi : v > lo ? v : lo; }
 
     static double clamp01(double c) {

@@ -18,8 +18,15 @@ import rt.accel.SceneGeometry;
  * back, as the recursion would. A chain goes to depth m (RTS-SPEC §5), or stops earlier
  * where the rest of it can no longer change what the caller asked to know (see
  * {@link MirrorChain#settled}), and never beyond {@link Renderer#MAX_MIRROR_DEPTH}.
+ *
+ * <p>The {@code probe…} methods are empty hooks at the steps of that computation, which
+ * {@link ProbedTracer} overrides to explain a pixel with the very arithmetic that renders
+ * it. Each call is guarded by {@link #PROBES}, a constant: in a process that only renders
+ * the JIT drops the calls while compiling, as it drops a disabled {@code assert}, so the
+ * render's machine code is that of a tracer without hooks (even inlined to nothing, the
+ * calls cost 0.6 % more instructions: docs/explain.md).
  */
-final class Tracer {
+class Tracer {
     /** Shadow rays in reference mode ignore occluders this close (in segment parameter), as the course's solution did. */
     static final double REFERENCE_SHADOW_EPSILON = 0.001;
     /**
@@ -30,11 +37,17 @@ final class Tracer {
      * reproduced as well as with 1e-9.
      */
     static final double RELATIVE_OFFSET = 0x1p-40;
+    /**
+     * Whether the probe hooks are called: the system property {@value Renderer#PROBES_PROPERTY}
+     * as it is when this class is first used ({@link Renderer#enableProbes}); only a process
+     * that explains pixels (--explain, --window, the tests) sets it.
+     */
+    static final boolean PROBES = Boolean.getBoolean(Renderer.PROBES_PROPERTY);
 
-    private final SceneData s;
-    private final Intersector isect;
+    final SceneData s;
+    final Intersector isect;
     private final Hit hit = new Hit();
-    private final MirrorChain chain = new MirrorChain();
+    final MirrorChain chain = new MirrorChain();
     /** Scratch for {@link SceneGeometry#triangleNormals}: facet normal, then three corner normals. */
     private final double[] triangleNormals = new double[12];
     /** Scratch: a curved triangle's world corners, then the point of {@link #smoothSurface}. */
@@ -97,6 +110,7 @@ final class Tracer {
             reflect();
         }
         nonFiniteColours += chain.colour(out);
+        if (PROBES) probeChain(cut);
         if (out.length > 3) {
             for (int c = 0; c < 3; c++) out[3 + c] = cut ? chain.spread(c) : 0;
         }
@@ -109,6 +123,7 @@ final class Tracer {
      */
     private boolean shade() {
         final double ox = this.ox, oy = this.oy, oz = this.oz, dx = this.dx, dy = this.dy, dz = this.dz;
+        if (PROBES) probeRay(ox, oy, oz, dx, dy, dz);
         isect.ignoreSphere(fromSphere);
         if (!isect.nearest(ox, oy, oz, dx, dy, dz, 0, Double.POSITIVE_INFINITY, hit)) return false;
         final double t = hit.t;
@@ -194,6 +209,7 @@ final class Tracer {
         final double ambient = s.ambient;
         double r = m[mo] * ambient, gr = m[mo + 1] * ambient, b = m[mo + 2] * ambient;
         final double ksr = m[mo + 6], ksg = m[mo + 7], ksb = m[mo + 8];
+        if (PROBES) probeHit(hit, x, y, z, gx, gy, gz, nx, ny, nz, outside, material, r, gr, b);
 
         if (s.lightCount > 0 && (s.diffuse || s.specular || !s.skipWork)) { // ambient only: no loop
             double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
@@ -227,6 +243,7 @@ final class Tracer {
                     lz = s.lightVector[lo + 2];
                 }
                 double nl = nx * lx + ny * ly + nz * lz;
+                if (PROBES) probeLight(L, lx, ly, lz, nl);
                 boolean faces = nl > 0;
                 if (!faces && s.skipWork) continue; // n·l ≤ 0: no contribution, so no shadow ray
                 if ((s.shadows || !s.skipWork)
@@ -238,9 +255,11 @@ final class Tracer {
                 double intensity = s.lightIntensity[L];
                 if (s.diffuse) {
                     double k = intensity * nl;
-                    r += m[mo + 3] * k;
-                    gr += m[mo + 4] * k;
-                    b += m[mo + 5] * k;
+                    double cr = m[mo + 3] * k, cg = m[mo + 4] * k, cb = m[mo + 5] * k;
+                    r += cr;
+                    gr += cg;
+                    b += cb;
+                    if (PROBES) probeDiffuse(cr, cg, cb);
                 }
                 if (s.specular) {
                     double hx = lx + vx, hy = ly + vy, hz = lz + vz;
@@ -248,9 +267,11 @@ final class Tracer {
                     double nh = hl == 0 ? 0 : (nx * hx + ny * hy + nz * hz) / hl;
                     if (nh > 0) {
                         double k = intensity * power(nh, m[mo + 9]);
-                        r += ksr * k;
-                        gr += ksg * k;
-                        b += ksb * k;
+                        double cr = ksr * k, cg = ksg * k, cb = ksb * k;
+                        r += cr;
+                        gr += cg;
+                        b += cb;
+                        if (PROBES) probeSpecular(nh, cr, cg, cb);
                     }
                 }
             }
@@ -306,8 +327,8 @@ final class Tracer {
         if (!s.precise) {
             // the spec's reference rule: x + t(q − x), t in (0.001, 1); directional x + t·l, t > 0.001
             return point
-                    ? isect.occluded(x, y, z, tlx, tly, tlz, REFERENCE_SHADOW_EPSILON, 1)
-                    : isect.occluded(x, y, z, lx, ly, lz, REFERENCE_SHADOW_EPSILON, Double.POSITIVE_INFINITY);
+                    ? occluded(x, y, z, tlx, tly, tlz, REFERENCE_SHADOW_EPSILON, 1)
+                    : occluded(x, y, z, lx, ly, lz, REFERENCE_SHADOW_EPSILON, Double.POSITIVE_INFINITY);
         }
         // precise: start beyond the hit point's rounding error, on the light's side of the surface
         double side = gx * lx + gy * ly + gz * lz >= 0 ? offset : -offset;
@@ -316,10 +337,52 @@ final class Tracer {
         sz += side * gz;
         if (point) {
             double qx = x + tlx, qy = y + tly, qz = z + tlz;
-            return isect.occluded(sx, sy, sz, qx - sx, qy - sy, qz - sz, 0, 1 - 1e-9);
+            return occluded(sx, sy, sz, qx - sx, qy - sy, qz - sz, 0, 1 - 1e-9);
         }
-        return isect.occluded(sx, sy, sz, lx, ly, lz, 0, Double.POSITIVE_INFINITY);
+        return occluded(sx, sy, sz, lx, ly, lz, 0, Double.POSITIVE_INFINITY);
     }
+
+    /**
+     * The shadow ray's query, o + t·d for t in (tMin, tMax): one place for {@link ProbedTracer}
+     * to see it, by overriding (not a hook: kept under the JIT's 35-byte limit for inlining
+     * a call that is not hot, it is inlined everywhere while no subclass is loaded).
+     */
+    boolean occluded(double ox, double oy, double oz, double dx, double dy, double dz, double tMin, double tMax) {
+        return isect.occluded(ox, oy, oz, dx, dy, dz, tMin, tMax);
+    }
+
+    // ---- probe hooks: empty here; see ProbedTracer ------------------------------------------
+
+    /** The primary ray about to be traced is the sample at image position (sx, sy). */
+    void probeSample(double sx, double sy) {}
+
+    /** A pixel of several samples starts a pass over them, each traced to within {@code tolerance} of exact. */
+    void probePass(double tolerance) {}
+
+    /** The next ray of the chain (the camera ray, then mirror rays) is o + t·d. */
+    void probeRay(double ox, double oy, double oz, double dx, double dy, double dz) {}
+
+    /**
+     * The ray met {@code hit} at point x with the geometric and shading normals g and n (turned
+     * to face the ray), from the outside or not, with this material; (r, g, b) = the ambient term.
+     */
+    void probeHit(Hit hit, double x, double y, double z, double gx, double gy, double gz, double nx, double ny, double nz,
+            boolean outside, int material, double r, double g, double b) {}
+
+    /** Light L (of {@link SceneData}) is towards the unit l from the hit point, with n·l = {@code nl}. */
+    void probeLight(int light, double lx, double ly, double lz, double nl) {}
+
+    /** The last light's diffuse term, as added to the colour. */
+    void probeDiffuse(double r, double g, double b) {}
+
+    /** The last light's specular term, as added to the colour, with n·h. */
+    void probeSpecular(double nh, double r, double g, double b) {}
+
+    /**
+     * The chain is complete and {@link #chain} holds its levels; {@code cut}: it stopped
+     * because the rest could no longer change what was asked ({@link MirrorChain#settled}).
+     */
+    void probeChain(boolean cut) {}
 
     /**
      * The point of the smooth surface that the last hit's curved triangle implies over its
