@@ -19,6 +19,7 @@
     <picocli.version>4.7.7</picocli.version>
     <jqwik.version>1.9.3</jqwik.version>
     <xchart.version>3.8.8</xchart.version>
+    <jackson.version>2.23.0</jackson.version>
   </properties>
 
   <dependencies>
@@ -46,6 +47,13 @@
       <version>${xchart.version}</version>
       <scope>test</scope>
     </dependency>
+    <!-- tests read the explanation's JSON back with a real parser (rt writes it with its own few lines) -->
+    <dependency>
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+      <version>${jackson.version}</version>
+      <scope>test</scope>
+    </dependency>
     <!-- property-based fuzzing of the reader -->
     <dependency>
       <groupId>net.jqwik</groupId>
@@ -68,6 +76,12 @@
         <version>3.5.2</version>
         <!-- no forced java.awt.headless: the window test needs the display when there is one
              (DISPLAY set, e.g. Xvfb); without DISPLAY the JVM is headless by itself and it is skipped -->
+        <configuration>
+          <systemPropertyVariables>
+            <!-- the tests explain pixels in the same JVM as they render: the tracer's probe hooks compiled in -->
+            <rt.probes>true</rt.probes>
+          </systemPropertyVariables>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -89,11 +89,20 @@ public final class Main implements Callable<Integer> {
     @Option(names = "--strict", description = "any warning or error in the input: exit 1 without writing an image")
     private boolean strict;
 
-    @Option(names = "--window", description = "show the scene in a window instead of writing a PNG: arrow keys turn, W/S/A/D move, R resets, Ctrl+S saves the view; it follows the FILEs, rendering each save (docs/window.md)")
+    @Option(names = "--window", description = "show the scene in a window instead of writing a PNG: arrow keys turn, W/S/A/D move, R resets, Ctrl+S saves the view, a click explains a pixel; it follows the FILEs, rendering each save (docs/window.md)")
     private boolean window;
 
     @Option(names = "--stats", description = "print scene, acceleration and ray statistics to standard error")
     private boolean stats;
+
+    @Option(names = "--explain", paramLabel = "X,Y", description = "instead of an image, write the ray tree behind pixel"
+            + " (X, Y) (0,0 top left) with the scene lines it came from, as rendered with the other options; repeatable")
+    private List<String> explain = new ArrayList<>();
+
+    @Option(names = "--explain-format", paramLabel = "FORMAT", description = "text (default) or json (one document a line)")
+    private String explainFormat; // null: not given
+    /** With --explain: the pixels, x and y in turn. */
+    private int[] explainPixels;
 
     private final PrintStream err;
     /** With --window: the input as read, which the window follows when it is files. */
@@ -161,6 +170,7 @@ public final class Main implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         if (threads < 1) return usage("--threads must be at least 1");
+        if (window || !explain.isEmpty()) Renderer.enableProbes(); // before anything renders: a plain render keeps them compiled out
         int spp = samples != null ? samples : adaptive ? DEFAULT_ADAPTIVE_SAMPLES : 1;
         if (spp < 1) return usage("--spp must be at least 1");
         if (threshold != null && (!(threshold >= 0) || Double.isInfinite(threshold))) {
@@ -178,7 +188,20 @@ public final class Main implements Callable<Integer> {
             if (window) return usage("--output-dir writes images; it cannot be used with --window");
             if (files.isEmpty()) return usage("--output-dir needs the scene FILEs to render (one image each)");
         }
-        if (!window && output == null && outputDir == null && Terminal.isTerminal(1)) {
+        if (!explain.isEmpty()) {
+            if (window) return usage("--explain writes an explanation, not a window; it cannot be used with --window");
+            if (outputDir != null) return usage("--explain writes an explanation, not images; it cannot be used with --output-dir");
+            if (explainFormat != null && !explainFormat.equals("text") && !explainFormat.equals("json")) {
+                return usage("--explain-format must be text or json, not '" + explainFormat + "'");
+            }
+            explainPixels = new int[2 * explain.size()];
+            String problem = ExplainCommand.parse(explain, size.width(), size.height(), explainPixels);
+            if (problem != null) return usage("--explain " + problem);
+            if (stats) err.println("rt: warning: --stats has no effect with --explain");
+        } else if (explainFormat != null) {
+            err.println("rt: warning: --explain-format has no effect without --explain");
+        }
+        if (explainPixels == null && !window && output == null && outputDir == null && Terminal.isTerminal(1)) {
             err.println("rt: standard output is a terminal; not writing PNG bytes there.");
             err.println("Redirect it, as in: rt < scene.rts > out.png   (or use -o out.png)");
             return ExitCode.IO;
@@ -218,6 +241,9 @@ public final class Main implements Callable<Integer> {
             read = null; // the window keeps what it renders from: let the scene model and the input's bytes go
             windowInput = null;
             return w == null ? ExitCode.IO : awaitClosed(w);
+        }
+        if (explainPixels != null) {
+            return ExplainCommand.write(read, options, explainPixels, "json".equals(explainFormat), target, err);
         }
         CompilerChoice.forRender(options, read.scene());
         long compileStart = System.nanoTime();

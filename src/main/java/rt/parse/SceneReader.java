@@ -229,7 +229,7 @@ public final class SceneReader {
         double[] v = numbers(line, type, 3);
         if (v == null) return;
         Vec3 c = colour(line, type, v);
-        setMaterial(which == 0 ? material.withAmbient(c) : material.withDiffuse(c));
+        setMaterial(which == 0 ? material.withAmbient(c, line) : material.withDiffuse(c, line));
     }
 
     private void setMaterial(Material m) {
@@ -247,7 +247,7 @@ public final class SceneReader {
             diagnostics.warning(line, "sm: exponent " + fmt(p) + " is outside [1, 128]; clamped to " + fmt(c));
             p = c;
         }
-        setMaterial(material.withSpecular(colour(line, "sm", v), p));
+        setMaterial(material.withSpecular(colour(line, "sm", v), p, line));
     }
 
     // ---- surfaces -------------------------------------------------------------------------

@@ -99,6 +99,49 @@ final class AdaptiveSampler {
         return new Image(width, height, rgb);
     }
 
+    /** Pixel p's 0xRRGGBB: the mean of its samples. */
+    private int rgb(int p) {
+        double inv = INVERSE_SAMPLES[level[p]];
+        return (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
+    }
+
+    /**
+     * After {@link #render}: pixel (x, y)'s final level and the measures the refinement
+     * tests read, as they stand at the end (where no pixel below the top level wants more);
+     * the standard error is NaN at level 0, where one sample has none.
+     */
+    PixelReplay.Adaptive decision(int x, int y) {
+        int p = y * width + x;
+        return new PixelReplay.Adaptive(level[p], maxLevel, contrast(x, y), level[p] == 0 ? Double.NaN : standardError(p), threshold);
+    }
+
+    /**
+     * After {@link #render}: casts pixel (x, y)'s samples again with {@code tracer}, level by
+     * level as the render cast them (the same positions, order, tolerances and sums, and the
+     * second pass where the render made one), and returns the 0xRRGGBB the render wrote there.
+     */
+    int replay(int x, int y, Tracer tracer) {
+        int p = y * width + x, top = level[p];
+        double[] kept = {sum[3 * p], sum[3 * p + 1], sum[3 * p + 2], sumSq[3 * p], sumSq[3 * p + 1], sumSq[3 * p + 2]};
+        for (int c = 0; c < 3; c++) sum[3 * p + c] = sumSq[3 * p + c] = spread[3 * p + c] = 0;
+        level[p] = 0;
+        Renderer.PixelSampler sampler = new Renderer.PixelSampler(camera, width, height, 1, tracer);
+        double[] cell = new double[2];
+        if (Tracer.PROBES) tracer.probePass(SAMPLE_TOLERANCE);
+        firstSample(p, sampler);
+        for (int l = 1; l <= top; l++) refine(p, sampler, cell);
+        if (unsettled(p)) {
+            if (Tracer.PROBES) tracer.probePass(MirrorChain.RESOLUTION);
+            retrace(p, sampler, cell);
+        }
+        for (int c = 0; c < 3; c++) {
+            if (sum[3 * p + c] != kept[c] || sumSq[3 * p + c] != kept[3 + c]) {
+                throw new IllegalStateException("pixel (" + x + ", " + y + "): the replay's samples differ from the render's");
+            }
+        }
+        return rgb(p);
+    }
+
     /** The rays cast so far. */
     RayStats stats() {
         RayStats s = new RayStats(0, 0, 0);
@@ -238,7 +281,7 @@ final class AdaptiveSampler {
                     for (int k; (k = next.getAndIncrement()) < chunks && !cancelled.getAsBoolean(); ) {
                         int from = (int) ((long) k * stride % chunks) * CHUNK, to = Math.min(count, from + CHUNK);
                         for (int i = from; i < to; i++) {
-                            if (work == null) add(i, sampler, i % width, i / width, SAMPLE_TOLERANCE);
+                            if (work == null) firstSample(i, sampler);
                             else refine(work[i], sampler, cell);
                         }
                     }
@@ -260,8 +303,7 @@ final class AdaptiveSampler {
                 Renderer.PixelSampler sampler = null;
                 for (int p = from; p < to; p++) {
                     if (unsettled(p)) retrace(p, sampler != null ? sampler : (sampler = sampler(worker)), cell);
-                    double inv = INVERSE_SAMPLES[level[p]];
-                    rgb[p] = (level(sum[3 * p] * inv) << 16) | (level(sum[3 * p + 1] * inv) << 8) | level(sum[3 * p + 2] * inv);
+                    rgb[p] = rgb(p);
                 }
             }
         }, cancelled);
@@ -324,6 +366,11 @@ final class AdaptiveSampler {
                 }
             }
         }
+    }
+
+    /** Casts pixel p's level-0 sample: the reference ray, exactly as uniform 1 spp casts it. */
+    private void firstSample(int p, Renderer.PixelSampler sampler) {
+        add(p, sampler, p % width, p / width, SAMPLE_TOLERANCE);
     }
 
     /** Adds the samples that take pixel p from its level L to L+1. */
