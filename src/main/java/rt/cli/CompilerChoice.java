@@ -18,7 +18,8 @@ import rt.scene.Scene;
  * 3s-with-checks (6 lights, shadows, 4 bounces; CPU seconds, whole process, 3 interleaved
  * runs at load 6–8): at 512² C1 alone 1.0 against 1.5–1.9; at 2048² 14–20 against 9.4; the
  * staged bunny at 1024² 3.1–4.2 against 4.1–5.4; the nine course scenes in one batch
- * 2.6–3.4 against 3.3–4.7. The crossover is near 6·10⁶ rays; {@link #C1_RAY_LIMIT} sits below it.
+ * 2.6–3.4 against 3.3–4.7; but at 1024² 3s-with-checks (7·10⁶ rays by the estimate below)
+ * already 3.8–4.2 against 3.1–3.5. {@link #C1_RAY_LIMIT} sits below that crossover.
  *
  * <p>How: a jar cannot give its JVM flags, but the JVM's {@code Compiler.directives_add}
  * diagnostic command (what {@code jcmd PID Compiler.directives_add FILE} sends) can tell it,
@@ -42,10 +43,18 @@ final class CompilerChoice {
     /**
      * Rays a render will trace, roughly: a primary ray per sample, and a shadow ray per light
      * at each when shadows are on (mirror rays, which depend on what the rays hit, left out).
+     * An adaptive render counts {@link #ADAPTIVE_SAMPLES} samples a pixel, not its budget: it
+     * casts one everywhere and refines only where the picture needs it (3s at 512² with
+     * {@code --adaptive --spp 16}: 6.5·10⁶ rays cast of a budget of 29·10⁶, and C1 alone
+     * took 1.8 s of CPU against C2's 2.7 s).
      */
     static double estimatedRays(RenderOptions options, int shadowLights) {
-        return (double) options.width() * options.height() * options.samples() * (1 + shadowLights);
+        double samples = options.adaptive() ? Math.min(options.samples(), ADAPTIVE_SAMPLES) : options.samples();
+        return (double) options.width() * options.height() * samples * (1 + shadowLights);
     }
+
+    /** Samples a pixel counted for an adaptive render (its first pass and a typical refinement). */
+    static final int ADAPTIVE_SAMPLES = 2;
 
     static int shadowLights(Scene scene) {
         return scene.settings().shadows() ? scene.lights().size() : 0;

@@ -30,6 +30,9 @@ class CompilerChoiceTest {
                 .as("a course scene at its own size is a short render").isLessThan(CompilerChoice.C1_RAY_LIMIT);
         assertThat(CompilerChoice.estimatedRays(new RenderOptions(2048, 2048, 1, Mode.REFERENCE, 2), 6))
                 .as("the same at 2048² is not").isGreaterThan(CompilerChoice.C1_RAY_LIMIT);
+        assertThat(CompilerChoice.estimatedRays(new RenderOptions(512, 512, 16, Mode.REFERENCE, 2).withAdaptive(2), 6))
+                .as("an adaptive render is counted by the samples it typically casts, not its budget")
+                .isCloseTo(512.0 * 512 * CompilerChoice.ADAPTIVE_SAMPLES * 7, within(0.0));
     }
 
     /** rt in a JVM of its own, with the jar's Add-Opens (as {@code java -jar rt.jar} has it) or without; returns its standard output. */
