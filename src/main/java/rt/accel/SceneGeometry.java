@@ -65,6 +65,8 @@ public final class SceneGeometry {
     final double[] instanceToWorld, worldToInstance;
     final boolean[] instanceIdentity;
     private final long triangleCount;
+    /** Where each primitive came from, or null (the renderer's geometry records none). */
+    private final Provenance provenance;
     /** Time this took to make, the meshes' BVHs included. */
     final long buildNanos;
 
@@ -88,18 +90,30 @@ public final class SceneGeometry {
         long t = 0;
         for (int i = 0; i < instanceCount; i++) t += meshes[instanceMesh[i]].count;
         triangleCount = t;
+        provenance = b.provenance;
+        if (provenance != null) provenance.geometry = this;
     }
 
     public static SceneGeometry of(Scene scene) { return of(scene, Intersector.BVH_THRESHOLD); }
 
     /** With a BVH for every mesh of at least {@code treeAt} triangles (tests and benchmarks choose). */
-    public static SceneGeometry of(Scene scene, int treeAt) {
+    public static SceneGeometry of(Scene scene, int treeAt) { return build(scene, treeAt, null); }
+
+    /** The same geometry, also recording where each primitive came from (for explaining pixels). */
+    public static SceneGeometry withProvenance(Scene scene) {
+        return build(scene, Intersector.BVH_THRESHOLD, new Provenance(scene.materials()));
+    }
+
+    private static SceneGeometry build(Scene scene, int treeAt, Provenance provenance) {
         long start = System.nanoTime();
-        Builder b = new Builder(scene.vertices(), treeAt);
+        Builder b = new Builder(scene.vertices(), treeAt, provenance);
         for (Material m : scene.materials()) b.appendMaterial(m);
         b.add(scene.root(), Affine.IDENTITY);
         return new SceneGeometry(b, System.nanoTime() - start);
     }
+
+    /** Where each primitive came from; null unless built {@link #withProvenance}. */
+    public Provenance provenance() { return provenance; }
 
     /** Fills sphereBall for sphere i: round when the world→unit linear part L has L·Lᵀ = s²·I (to 1e-12). */
     private void ball(int i) {
@@ -304,6 +318,18 @@ public final class SceneGeometry {
      * model, reached through {@link #original}.
      */
     static final class Mesh {
+        /**
+         * Meshes of at least this many triangles collect the garbage of their BVH build (the
+         * boxes, 24 bytes per triangle, and a second builder's nodes, about 10) before making
+         * their own arrays, which then take that memory over. Without it a process reading a
+         * million triangles never collects at all (the JVM's initial heap, 1/64 of the
+         * machine's memory, holds it all), so every byte ever allocated stays resident:
+         * 141 bytes per triangle above an empty scene's run instead of 118. The full
+         * collection of what is by then a few large arrays takes about 25 ms; below this
+         * size the garbage is too small to be worth it.
+         */
+        static final int COLLECT_AFTER_BUILD = 1 << 18;
+
         /** x y z per mesh vertex; its normal (the vertex's direction) is at the same place in {@link #normals}. */
         final double[] positions, normals;
         /** Per triangle, the offsets of its three corners in {@link #positions} (3 × mesh vertex). */
@@ -323,19 +349,8 @@ public final class SceneGeometry {
             this.vertices = v;
             this.source = t;
             this.count = t.count();
-            if (count >= treeAt) {
-                float[] bounds = new float[6 * count];
-                for (int i = 0; i < count; i++) {
-                    int a = t.corner(i, 0), b = t.corner(i, 1), c = t.corner(i, 2);
-                    for (int k = 0; k < 3; k++) {
-                        double x = v.component(a, k), y = v.component(b, k), z = v.component(c, k);
-                        BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
-                    }
-                }
-                tree = BvhTree.build(bounds, count);
-            } else {
-                tree = null;
-            }
+            tree = count >= treeAt ? tree(v, t) : null;
+            if (tree != null && count >= COLLECT_AFTER_BUILD) System.gc();
             // renumber the vertices in the order the (reordered) triangles first use them
             corners = new int[3 * count];
             int[] used = new int[Math.min(3 * count, v.count())];
@@ -368,6 +383,20 @@ public final class SceneGeometry {
             }
         }
 
+        /** The BVH over t's triangles; the boxes it is built from are garbage on return. */
+        private static BvhTree tree(Vertices v, Triangles t) {
+            int count = t.count();
+            float[] bounds = new float[6 * count];
+            for (int i = 0; i < count; i++) {
+                int a = t.corner(i, 0), b = t.corner(i, 1), c = t.corner(i, 2);
+                for (int k = 0; k < 3; k++) {
+                    double x = v.component(a, k), y = v.component(b, k), z = v.component(c, k);
+                    BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
+                }
+            }
+            return BvhTree.build(bounds, count);
+        }
+
         /** The index in {@link #source} of triangle i. */
         int original(int i) { return tree == null ? i : tree.primitives[i]; }
     }
@@ -389,10 +418,14 @@ public final class SceneGeometry {
         double[] instToWorld = new double[48], worldToInst = new double[48];
         boolean[] instIdentity = new boolean[4];
         int nInst;
+        final Provenance provenance;
+        /** With provenance: the instances that place the group being added, innermost first. */
+        Provenance.Chain chain;
 
-        Builder(Vertices v, int treeAt) {
+        Builder(Vertices v, int treeAt, Provenance provenance) {
             this.v = v;
             this.treeAt = treeAt;
+            this.provenance = provenance;
         }
 
         void add(Group g, Affine parent) {
@@ -411,7 +444,12 @@ public final class SceneGeometry {
                 Affine s = e.getKey();
                 instance(e.getValue(), top ? s : parent.times(s));
             }
-            for (Instance i : g.instances()) add(i.model(), top ? i.transform() : parent.times(i.transform()));
+            for (Instance i : g.instances()) {
+                Provenance.Chain outer = chain;
+                if (provenance != null) chain = new Provenance.Chain(i, outer);
+                add(i.model(), top ? i.transform() : parent.times(i.transform()));
+                chain = outer;
+            }
         }
 
         /** The meshes of model g, one per {@link Triangles} (per CMT), built when g is first placed. */
@@ -445,6 +483,7 @@ public final class SceneGeometry {
             (identity ? toWorld : toWorld.inverse()).copyInto(worldToInst, 12 * nInst);
             instIdentity[nInst] = identity;
             instMesh[nInst++] = mesh;
+            if (provenance != null) provenance.instanceChains.add(chain);
         }
 
         int material(Material m) {
@@ -475,6 +514,10 @@ public final class SceneGeometry {
             }
             unitToWorld.inverse().copyInto(sph, 12 * nSph);
             sphMat[nSph++] = material(s.material());
+            if (provenance != null) {
+                provenance.spheres.add(s);
+                provenance.sphereChains.add(chain);
+            }
         }
 
         void plane(Plane p, Affine m) {
@@ -488,6 +531,10 @@ public final class SceneGeometry {
             put(pln, 6 * nPln, q);
             put(pln, 6 * nPln + 3, n);
             plnMat[nPln++] = material(p.material());
+            if (provenance != null) {
+                provenance.planes.add(p);
+                provenance.planeChains.add(chain);
+            }
         }
 
         static void put(double[] a, int o, Vec3 p) {

@@ -3,6 +3,7 @@ package rt.render;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import java.util.function.IntConsumer;
+import rt.accel.SceneGeometry;
 import rt.math.Vec3;
 import rt.scene.Camera;
 import rt.scene.Scene;
@@ -36,13 +37,44 @@ public final class Renderer {
     private final RenderOptions options;
     private volatile RayStats lastStats = new RayStats(0, 0, 0);
 
-    public Renderer(Scene scene, RenderOptions options) { this(scene, options, true); }
+    public Renderer(Scene scene, RenderOptions options) { this(scene, options, true, false); }
 
     /** {@code skipWork = false}: the brute-force path that tests compare the skips against. */
-    Renderer(Scene scene, RenderOptions options, boolean skipWork) {
-        this.data = new SceneData(scene, options.mode(), skipWork);
+    Renderer(Scene scene, RenderOptions options, boolean skipWork) { this(scene, options, skipWork, false); }
+
+    private Renderer(Scene scene, RenderOptions options, boolean skipWork, boolean provenance) {
+        this.data = new SceneData(scene, options.mode(), skipWork, provenance);
         this.options = options;
     }
+
+    /**
+     * A renderer for explaining pixels ({@link #replay}): it renders the same bytes, and its
+     * {@link #geometry()} also records where each primitive came from.
+     */
+    public static Renderer explaining(Scene scene, RenderOptions options) {
+        return new Renderer(scene, options, true, true);
+    }
+
+    /** The geometry as rendered; its {@link SceneGeometry#provenance()} is null unless {@link #explaining}. */
+    public SceneGeometry geometry() { return data.geometry; }
+
+    /**
+     * Re-traces single pixels of a render with this camera, size and sample count (and this
+     * renderer's sampling strategy), reporting every step of their shading to a probe.
+     */
+    public PixelReplay replay(Camera camera, int width, int height, int samples) {
+        return new PixelReplay(data, options, camera, width, height, samples);
+    }
+
+    /** The system property that turns the shading probes on (see {@link #enableProbes}). */
+    public static final String PROBES_PROPERTY = "rt.probes";
+
+    /**
+     * Makes this process able to explain pixels ({@link #replay}): the tracer's probe hooks
+     * are compiled in. Call before the first render: a process that renders without it has
+     * the hooks compiled out (it costs the render nothing) and cannot explain.
+     */
+    public static void enableProbes() { System.setProperty(PROBES_PROPERTY, "true"); }
 
     public RenderOptions options() { return options; }
     /** Spheres, placed triangles (every instance's copies) and planes. */
@@ -234,6 +266,7 @@ public final class Renderer {
             }
             double r, g, b;
             for (double tolerance = firstTolerance; ; tolerance = MirrorChain.RESOLUTION) {
+                if (Tracer.PROBES) tracer.probePass(tolerance);
                 r = g = b = 0;
                 double sr = 0, sg = 0, sb = 0; // how much more the chains' unfollowed rests could add
                 for (int k = 0; k < samples; k++) {
@@ -256,6 +289,7 @@ public final class Renderer {
 
         /** The colour of the ray through image position (sx, sy) as a pixel's one sample, into {@link #colour}. */
         void sample(double sx, double sy) {
+            if (Tracer.PROBES) tracer.probeSample(sx, sy);
             double px = sx / width - 0.5;
             double py = -((double) height / width) * (sy / height - 0.5);
             tracer.tracePrimary(ex, ey, ez,
@@ -267,6 +301,7 @@ public final class Renderer {
          * colour[0..2], within {@code tolerance} of exact; colour[3..5] how much more it could be.
          */
         void sample(double sx, double sy, double tolerance) {
+            if (Tracer.PROBES) tracer.probeSample(sx, sy);
             double px = sx / width - 0.5;
             double py = -((double) height / width) * (sy / height - 0.5);
             tracer.tracePrimary(ex, ey, ez,
