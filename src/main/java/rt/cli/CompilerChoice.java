@@ -74,15 +74,22 @@ final class CompilerChoice {
     static synchronized void choose(double rays) {
         if (decided) return;
         decided = true;
-        if (rays <= C1_RAY_LIMIT) keepToC1("rt/*.*");
+        if (rays <= C1_RAY_LIMIT) keepToC1(RAY_CODE);
     }
 
-    /** Tells the JVM to compile methods matching {@code pattern} with C1 only; false where it cannot. */
-    static boolean keepToC1(String pattern) {
+    /**
+     * The code that runs per ray: the shading and sampling loops and the intersector. The BVH
+     * build is left to the default: its work grows with the triangles, not the rays (a
+     * 10⁶-triangle mesh at 512²: build 1.26–1.36 s with C2 against 1.69 s with C1 alone).
+     */
+    static final String RAY_CODE = "\"rt/render/*.*\", \"rt/accel/Intersector*.*\"";
+
+    /** Tells the JVM to compile methods matching {@code patterns} (directive syntax, comma-separated) with C1 only; false where it cannot. */
+    static boolean keepToC1(String patterns) {
         Path directive = null;
         try {
             directive = Files.createTempFile("rt-c1-", ".json");
-            Files.writeString(directive, "[{ match: \"" + pattern + "\", c2: { Exclude: true } }]", StandardCharsets.US_ASCII);
+            Files.writeString(directive, "[{ match: [" + patterns + "], c2: { Exclude: true } }]", StandardCharsets.US_ASCII);
             Class.forName("com.sun.management.internal.PlatformMBeanProviderImpl"); // loads the command's native library
             Class<?> impl = Class.forName("com.sun.management.internal.DiagnosticCommandImpl");
             Method get = impl.getDeclaredMethod("getDiagnosticCommandMBean");

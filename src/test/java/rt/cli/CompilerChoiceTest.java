@@ -16,8 +16,8 @@ import rt.render.RenderOptions;
 
 /** The choice of compiler for short renders: taken where the jar's manifest opens the way, and changing no byte. */
 class CompilerChoiceTest {
-    /** A -XX:+PrintCompilation line of a compile at level 4 (C2) of a method of rt's: time, id, flags, level, name. */
-    static final String C2_COMPILED_RT = "(?m)^\\s*\\d+\\s+\\d+\\s+[%sbn! ]*4\\s+rt\\.";
+    /** A -XX:+PrintCompilation line of a compile at level 4 (C2) of a method of rt's per-ray code: time, id, flags, level, name. */
+    static final String C2_COMPILED_RT = "(?m)^\\s*\\d+\\s+\\d+\\s+[%sbn! ]*4\\s+rt\\.(render\\.|accel\\.Intersector)";
 
     @TempDir Path tmp;
 
@@ -56,8 +56,8 @@ class CompilerChoiceTest {
         String c2Log = run(false, scene, c2);
         assertThat(c1Log).as("the directive took: C2 declined rt's methods").contains("excluded by CompileCommand");
         assertThat(c2Log).as("without the manifest's opening, the JVM's default").doesNotContain("excluded by CompileCommand")
-                .as("and C2 (level 4) compiled rt's code").containsPattern(C2_COMPILED_RT);
-        assertThat(c1Log).as("with it, C2 compiled none of rt's").doesNotContainPattern(C2_COMPILED_RT);
+                .as("and C2 (level 4) compiled rt's per-ray code").containsPattern(C2_COMPILED_RT);
+        assertThat(c1Log).as("with it, C2 compiled none of rt's per-ray code").doesNotContainPattern(C2_COMPILED_RT);
         assertThat(Files.readAllBytes(c1)).as("C1 and C2 compute the same image").isEqualTo(Files.readAllBytes(c2));
     }
 }
