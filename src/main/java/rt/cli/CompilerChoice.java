@@ -8,8 +8,8 @@ import rt.render.RenderOptions;
 import rt.scene.Scene;
 
 /**
- * Which of the JVM's two compilers makes rt's code for a short render: C1 alone when the
- * render is small, C1 then C2 (the JVM's default) when it is long.
+ * Which of the JVM's two compilers makes rt's per-ray code: C1 alone when the render is
+ * small, C1 then C2 (the JVM's default) when it is long.
  *
  * <p>Why: on two cores, a render of a few million rays is over before C2 has paid for
  * itself. C2 compiles {@code Tracer.shade} and the intersector's loops for a second or more
@@ -23,14 +23,14 @@ import rt.scene.Scene;
  *
  * <p>How: a jar cannot give its JVM flags, but the JVM's {@code Compiler.directives_add}
  * diagnostic command (what {@code jcmd PID Compiler.directives_add FILE} sends) can tell it,
- * at run time, not to give rt's methods to C2; they are then compiled by C1 with full
+ * at run time, not to give rt's per-ray methods ({@link #RAY_CODE}) to C2; they are then compiled by C1 with full
  * optimisation. The command is reached through the JDK's own implementation class, opened to
  * rt by the jar's {@code Add-Opens} manifest entry. Where that fails (another JDK, rt on a
  * class path without the entry) nothing changes but speed. Neither compiler changes a
  * result: Java's floating point is the same in the interpreter, C1 and C2.
  */
 final class CompilerChoice {
-    /** Renders estimated at up to this many rays keep rt's code to C1. */
+    /** Renders estimated at up to this many rays keep rt's per-ray code to C1. */
     static final double C1_RAY_LIMIT = 4e6;
 
     /** For a batch, before any scene is read: the lights per scene assumed. */
