@@ -86,17 +86,24 @@ final class CompilerChoice {
 
     /** Tells the JVM to compile methods matching {@code patterns} (directive syntax, comma-separated) with C1 only; false where it cannot. */
     static boolean keepToC1(String patterns) {
-        Path directive = null;
-        try {
-            directive = Files.createTempFile("rt-c1-", ".json");
-            Files.writeString(directive, "[{ match: [" + patterns + "], c2: { Exclude: true } }]", StandardCharsets.US_ASCII);
+        Object command;
+        Method execute;
+        try { // reach the command first: where it is closed to rt (a -cp run, another JDK), no file is written
             Class.forName("com.sun.management.internal.PlatformMBeanProviderImpl"); // loads the command's native library
             Class<?> impl = Class.forName("com.sun.management.internal.DiagnosticCommandImpl");
             Method get = impl.getDeclaredMethod("getDiagnosticCommandMBean");
             get.setAccessible(true);
-            Method execute = impl.getDeclaredMethod("executeDiagnosticCommand", String.class);
+            execute = impl.getDeclaredMethod("executeDiagnosticCommand", String.class);
             execute.setAccessible(true);
-            Object answer = execute.invoke(get.invoke(null), "Compiler.directives_add " + directive);
+            command = get.invoke(null);
+        } catch (Exception | LinkageError e) {
+            return false;
+        }
+        Path directive = null;
+        try {
+            directive = Files.createTempFile("rt-c1-", ".json");
+            Files.writeString(directive, "[{ match: [" + patterns + "], c2: { Exclude: true } }]", StandardCharsets.US_ASCII);
+            Object answer = execute.invoke(command, "Compiler.directives_add " + directive);
             return String.valueOf(answer).contains("1 compiler directives added");
         } catch (Exception | LinkageError e) {
             return false;
