@@ -62,6 +62,13 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
         <version>3.13.0</version>
+        <configuration>
+          <compilerArgs>
+            <!-- "a" + b as StringBuilder calls, not invokedynamic: the first indy string
+                 concatenation of a run costs 10-20 ms of bootstrap (docs/performance.md) -->
+            <arg>-XDstringConcat=inline</arg>
+          </compilerArgs>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -2,8 +2,10 @@ package rt.cli;
 
 import java.lang.reflect.Method;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
 import rt.render.RenderOptions;
 import rt.scene.Scene;
 
@@ -101,8 +103,7 @@ final class CompilerChoice {
         }
         Path directive = null;
         try {
-            directive = Files.createTempFile("rt-c1-", ".json");
-            Files.writeString(directive, "[{ match: [" + patterns + "], c2: { Exclude: true } }]", StandardCharsets.US_ASCII);
+            directive = writeDirective("[{ match: [" + patterns + "], c2: { Exclude: true } }]");
             Object answer = execute.invoke(command, "Compiler.directives_add " + directive);
             return String.valueOf(answer).contains("1 compiler directives added");
         } catch (Exception | LinkageError e) {
@@ -114,6 +115,26 @@ final class CompilerChoice {
                 } catch (java.io.IOException ignored) {
                     // a temporary file left behind is harmless
                 }
+            }
+        }
+    }
+
+    /**
+     * Writes {@code text} to a new file in the temporary folder, named by the clock and created
+     * exclusively: it fails rather than open a file or link that is there, and a name another
+     * process has taken is tried again with a new one. Not {@code Files.createTempFile}: its
+     * random name initialises {@code SecureRandom} and the security providers, 25–30 ms of a
+     * run; nor the process id, which {@code ProcessHandle} gets by starting a thread pool.
+     */
+    static Path writeDirective(String text) throws java.io.IOException {
+        Path dir = Path.of(System.getProperty("java.io.tmpdir"));
+        for (int attempt = 0; ; attempt++) {
+            Path file = dir.resolve("rt-c1-" + Long.toHexString(System.nanoTime()) + ".json");
+            try (java.io.OutputStream out = Files.newOutputStream(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE)) {
+                out.write(text.getBytes(StandardCharsets.US_ASCII));
+                return file;
+            } catch (FileAlreadyExistsException e) {
+                if (attempt == 9) throw e;
             }
         }
     }
