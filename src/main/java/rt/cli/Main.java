@@ -245,9 +245,11 @@ public final class Main implements Callable<Integer> {
         if (explainPixels != null) {
             return ExplainCommand.write(read, options, explainPixels, "json".equals(explainFormat), target, err);
         }
-        CompilerChoice.forRender(options, read.scene());
-        long compileStart = System.nanoTime();
+        long setUpStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
+        long choiceStart = System.nanoTime();
+        if (!renderer.nothingToHit()) CompilerChoice.forRender(options, read.scene()); // no rays, no compiler to choose
+        setUpStart += System.nanoTime() - choiceStart; // the set-up reported is the renderer's alone
         rt.scene.Camera camera = read.scene().camera();
         int lines = read.lines();
         read = null; // the renderer keeps what it needs: let the scene model go before the BVH build
@@ -278,7 +280,7 @@ public final class Main implements Callable<Integer> {
             err.printf("%s%d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
                     + " (scene set-up %.1f ms)%n", prefix, renderer.primitiveCount(), renderer.storedTriangleCount(),
                     renderer.meshInstanceCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,
-                    (renderStart - compileStart) / 1e6);
+                    (renderStart - setUpStart) / 1e6);
             err.printf("%srays: %d primary, %d shadow, %d reflection%n", prefix, r.primary(), r.shadow(), r.reflection());
             err.printf("%srender %.1f ms with %d threads, %.2f M rays/s%n", prefix, renderNanos / 1e6, threads,
                     r.total() / (renderNanos / 1e3));

@@ -116,6 +116,7 @@ public final class Renderer {
      * The calling thread renders too, beside threads − 1 workers.
      */
     public Image render(Camera camera, int width, int height, int samples, BooleanSupplier cancelled, IntConsumer tileDone) {
+        if (nothingToHit()) return black(width, height, samples, cancelled, tileDone);
         if (options.adaptive()) return renderAdaptive(camera, width, height, samples, cancelled);
         int[] rgb = new int[width * height];
         int tilesX = (width + TILE - 1) / TILE, tilesY = (height + TILE - 1) / TILE, tiles = tilesX * tilesY;
@@ -132,6 +133,30 @@ public final class Renderer {
         for (Tracer t : tracers) stats = stats.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
         lastStats = stats;
         return new Image(width, height, rgb);
+    }
+
+    /**
+     * Whether the scene has nothing a ray can hit (no sphere, plane or placed triangle): then
+     * every ray misses, and a miss is black (RTS-SPEC §3: no hit, no colour), so the picture is
+     * known without casting a ray.
+     */
+    public boolean nothingToHit() {
+        SceneGeometry g = data.geometry;
+        return data.skipWork && g.sphereCount() == 0 && g.planeCount() == 0 && g.placedTriangleCount() == 0;
+    }
+
+    /**
+     * The render of a scene with {@link #nothingToHit}: a black image, and the rays the render
+     * would have counted (one per sample, each its pixel's only ray: with nothing to reflect or
+     * shadow, no sample is retraced, and the adaptive sampler, every pixel equal to its
+     * neighbours, refines none). WorkSkippingTest renders such scenes both ways.
+     */
+    private Image black(int width, int height, int samples, BooleanSupplier cancelled, IntConsumer tileDone) {
+        if (cancelled.getAsBoolean()) return null;
+        long pixels = (long) width * height;
+        lastStats = new RayStats(options.adaptive() ? pixels : pixels * samples, 0, 0);
+        if (!options.adaptive()) tileDone.accept(tileCount(width, height)); // as the tiles would have
+        return new Image(width, height, new int[width * height]);
     }
 
     private Image renderAdaptive(Camera camera, int width, int height, int samples, BooleanSupplier cancelled) {

@@ -147,4 +147,34 @@ class WorkSkippingTest {
         assertThat(r[0].stats().shadow()).isZero();
         assertThat(r[1].stats().shadow()).isPositive();
     }
+
+    /**
+     * Scenes with nothing a ray can hit — lights and a camera only, and a hidden model that is
+     * never placed — render without a ray (Renderer#nothingToHit): the same bytes and the same
+     * ray counts as the brute-force path that casts them all, in every sampling mode.
+     */
+    @Test
+    void aSceneWithNothingToHitIsRenderedWithoutRays() {
+        String[] scenes = {
+            "vv 0 0 4 0 0 -1\ncc 0\n",
+            "se d s a 3 0.8\nvv 0 0 4 0 0 -1\ncc 0\nvv 1 1 1 0 0 0\npl 1 0.9\nvv 0 0 0 0 1 0\ndl 2 0.5\n",
+            "vv 0 0 4 0 0 -1\ncc 0\nso hidden\nvv 0 0 0 1 0 0\nss 1\nvv 0 -1 0 0 1 0\nps 2\neo h\n"};
+        RenderOptions base = RenderOptions.defaults().withSize(37, 23).withThreads(2);
+        RenderOptions[] modes = {base, base.withSamples(4), base.withSamples(5).withMode(Mode.PRECISE),
+            base.withSamples(16).withAdaptive(0), base.withSamples(64).withAdaptive(2)};
+        for (String text : scenes) {
+            Scene s = SceneReader.read(text).scene();
+            for (RenderOptions o : modes) {
+                Renderer skip = new Renderer(s, o, true), brute = new Renderer(s, o, false);
+                assertThat(skip.nothingToHit()).isTrue();
+                assertThat(brute.nothingToHit()).as("the brute-force path casts its rays").isFalse();
+                Image a = skip.render(s.camera()), b = brute.render(s.camera());
+                assertThat(a.rgb()).as("%s %s", text, o).isEqualTo(b.rgb()).containsOnly(0);
+                assertThat(skip.lastStats()).as("%s %s", text, o).isEqualTo(brute.lastStats());
+                assertThat(brute.lastStats().primary()).isPositive();
+            }
+        }
+        Scene one = scene("se d s a 1 0.5", "0.3 0.3 0.3", "");
+        assertThat(new Renderer(one, base).nothingToHit()).as("a sphere and a plane").isFalse();
+    }
 }
