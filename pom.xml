@@ -93,10 +93,6 @@
               <mainClass>rt.cli.Main</mainClass>
               <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
             </manifest>
-            <manifestEntries>
-              <!-- rt.cli.CompilerChoice: the JVM's diagnostic command that adds a compiler directive -->
-              <Add-Opens>jdk.management/com.sun.management.internal</Add-Opens>
-            </manifestEntries>
           </archive>
         </configuration>
       </plugin>

@@ -1,6 +1,5 @@
 package rt.cli;
 
-import java.lang.reflect.Method;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
@@ -26,10 +25,10 @@ import rt.scene.Scene;
  * <p>How: a jar cannot give its JVM flags, but the JVM's {@code Compiler.directives_add}
  * diagnostic command (what {@code jcmd PID Compiler.directives_add FILE} sends) can tell it,
  * at run time, not to give rt's per-ray methods ({@link #RAY_CODE}) to C2; they are then compiled by C1 with full
- * optimisation. The command is reached through the JDK's own implementation class, opened to
- * rt by the jar's {@code Add-Opens} manifest entry. Where that fails (another JDK, rt on a
- * class path without the entry) nothing changes but speed. Neither compiler changes a
- * result: Java's floating point is the same in the interpreter, C1 and C2.
+ * optimisation. {@link DiagnosticCommand} says how the command is reached. Where that fails
+ * (another JDK, a JDK from 23 on without {@code --add-opens}, a JVM that refuses the
+ * directive) nothing changes but speed. Neither compiler changes a result: Java's floating
+ * point is the same in the interpreter, C1 and C2.
  */
 final class CompilerChoice {
     /** Renders estimated at up to this many rays keep rt's per-ray code to C1. */
@@ -39,6 +38,11 @@ final class CompilerChoice {
     private static final int TYPICAL_SHADOW_LIGHTS = 3;
 
     private static boolean decided;
+    /**
+     * Set by {@link Main#main}: only a JVM started as rt is steered. A host that calls
+     * {@link Main#run} (the tests, a program embedding rt) keeps its own compilation policy.
+     */
+    private static volatile boolean ownProcess;
 
     private CompilerChoice() {}
 
@@ -62,6 +66,9 @@ final class CompilerChoice {
         return scene.settings().shadows() ? scene.lights().size() : 0;
     }
 
+    /** Lets this JVM's compilers be steered: it was started to run rt ({@link Main#main}). */
+    static void steerThisProcess() { ownProcess = true; }
+
     /** For one scene about to be rendered. */
     static void forRender(RenderOptions options, Scene scene) {
         choose(estimatedRays(options, shadowLights(scene)));
@@ -74,7 +81,7 @@ final class CompilerChoice {
 
     /** The first choice holds for the process: code C1 has compiled finally stays C1's. */
     static synchronized void choose(double rays) {
-        if (decided) return;
+        if (decided || !ownProcess) return;
         decided = true;
         if (rays <= C1_RAY_LIMIT) keepToC1(RAY_CODE);
     }
@@ -88,25 +95,12 @@ final class CompilerChoice {
 
     /** Tells the JVM to compile methods matching {@code patterns} (directive syntax, comma-separated) with C1 only; false where it cannot. */
     static boolean keepToC1(String patterns) {
-        Object command;
-        Method execute;
-        try { // reach the command first: where it is closed to rt (a -cp run, another JDK), no file is written
-            Class.forName("com.sun.management.internal.PlatformMBeanProviderImpl"); // loads the command's native library
-            Class<?> impl = Class.forName("com.sun.management.internal.DiagnosticCommandImpl");
-            Method get = impl.getDeclaredMethod("getDiagnosticCommandMBean");
-            get.setAccessible(true);
-            execute = impl.getDeclaredMethod("executeDiagnosticCommand", String.class);
-            execute.setAccessible(true);
-            command = get.invoke(null);
-        } catch (Exception | LinkageError e) {
-            return false;
-        }
         Path directive = null;
         try {
             directive = writeDirective("[{ match: [" + patterns + "], c2: { Exclude: true } }]");
-            Object answer = execute.invoke(command, "Compiler.directives_add " + directive);
-            return String.valueOf(answer).contains("1 compiler directives added");
-        } catch (Exception | LinkageError e) {
+            String answer = DiagnosticCommand.execute("Compiler.directives_add " + directive);
+            return answer != null && answer.contains("1 compiler directives added");
+        } catch (java.io.IOException e) {
             return false;
         } finally {
             if (directive != null) {

@@ -111,6 +111,7 @@ public final class Main implements Callable<Integer> {
     Main(PrintStream err) { this.err = err; }
 
     public static void main(String[] args) {
+        CompilerChoice.steerThisProcess();
         System.exit(run(args, System.out, System.err));
     }
 

@@ -35,11 +35,24 @@ class CompilerChoiceTest {
                 .isCloseTo(512.0 * 512 * CompilerChoice.ADAPTIVE_SAMPLES * 7, within(0.0));
     }
 
-    /** rt in a JVM of its own, with the jar's Add-Opens (as {@code java -jar rt.jar} has it) or without; returns its standard output. */
-    static String run(boolean opened, Path scene, Path out) throws Exception {
+    /** How the JVM of {@link #run} is started. */
+    enum Jvm {
+        /** as {@code java -jar rt.jar} starts it: the command reached through sun.misc.Unsafe */
+        PLAIN,
+        /** with the package opened, as a launcher can give it: the command reached through the JDK's factory */
+        OPENED,
+        /** refusing any directive beyond its default one: the JVM's default compilers */
+        REFUSING
+    }
+
+    /** rt in a JVM of its own, started as {@code jvm} says; returns its standard output. */
+    static String run(Jvm jvm, Path scene, Path out) throws Exception {
         List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-Djava.awt.headless=true", "-XX:+PrintCompilation"));
-        if (opened) cmd.add("--add-opens=jdk.management/com.sun.management.internal=ALL-UNNAMED");
+        Files.createDirectories(out.resolveSibling("tmp"));
+        cmd.add("-Djava.io.tmpdir=" + out.resolveSibling("tmp")); // where the directive file goes
+        if (jvm == Jvm.OPENED) cmd.add("--add-opens=jdk.management/com.sun.management.internal=ALL-UNNAMED");
+        if (jvm == Jvm.REFUSING) cmd.addAll(List.of("-XX:+UnlockDiagnosticVMOptions", "-XX:CompilerDirectivesLimit=1"));
         cmd.addAll(List.of("-cp", System.getProperty("java.class.path"), "rt.cli.Main", "-o", out.toString(), scene.toString()));
         Process p = new ProcessBuilder(cmd).redirectError(ProcessBuilder.Redirect.DISCARD).start();
         String said = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
@@ -51,13 +64,30 @@ class CompilerChoiceTest {
     @Test
     void aShortRenderKeepsRtToC1AndWritesTheSameBytesAsC2() throws Exception {
         Path scene = Path.of("scenes/course/3s.rts");
-        Path c1 = tmp.resolve("c1.png"), c2 = tmp.resolve("c2.png");
-        String c1Log = run(true, scene, c1);
-        String c2Log = run(false, scene, c2);
-        assertThat(c1Log).as("the directive took: C2 declined rt's methods").contains("excluded by CompileCommand");
-        assertThat(c2Log).as("without the manifest's opening, the JVM's default").doesNotContain("excluded by CompileCommand")
+        Path c1 = tmp.resolve("c1.png"), opened = tmp.resolve("opened.png"), c2 = tmp.resolve("c2.png");
+        String c1Log = run(Jvm.PLAIN, scene, c1);
+        String openedLog = run(Jvm.OPENED, scene, opened);
+        String c2Log = run(Jvm.REFUSING, scene, c2);
+        for (String log : List.of(c1Log, openedLog)) {
+            assertThat(log).as("the directive took: C2 declined rt's methods").contains("excluded by CompileCommand")
+                    .as("and C2 compiled none of rt's per-ray code").doesNotContainPattern(C2_COMPILED_RT);
+        }
+        assertThat(c2Log).as("a JVM that refuses the directive keeps its default").doesNotContain("excluded by CompileCommand")
                 .as("and C2 (level 4) compiled rt's per-ray code").containsPattern(C2_COMPILED_RT);
-        assertThat(c1Log).as("with it, C2 compiled none of rt's per-ray code").doesNotContainPattern(C2_COMPILED_RT);
-        assertThat(Files.readAllBytes(c1)).as("C1 and C2 compute the same image").isEqualTo(Files.readAllBytes(c2));
+        assertThat(Files.readAllBytes(c1)).as("C1 and C2 compute the same image").isEqualTo(Files.readAllBytes(c2))
+                .isEqualTo(Files.readAllBytes(opened));
+        try (var left = Files.list(tmp.resolve("tmp"))) {
+            assertThat(left).as("the directive files are gone").isEmpty();
+        }
+    }
+
+    @Test
+    void onlyAProcessStartedAsRtIsSteered() throws Exception {
+        // this JVM runs rt through Main.run, as a host would: its compilers are left alone
+        Path out = tmp.resolve("in-process.png");
+        assertThat(Main.run(new String[] {"--size", "16x16", "-o", out.toString(), "scenes/course/3s.rts"}, System.err)).isZero();
+        String answer = DiagnosticCommand.execute("Compiler.directives_print");
+        assertThat(answer).as("the command is reachable from here").isNotNull();
+        assertThat(answer).as("and no directive of rt's was added").doesNotContain("rt/render");
     }
 }

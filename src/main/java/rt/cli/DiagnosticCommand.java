@@ -1,0 +1,103 @@
+package rt.cli;
+
+import java.lang.reflect.Field;
+import java.lang.reflect.Method;
+
+/**
+ * The JVM's diagnostic commands (what {@code jcmd PID COMMAND} sends), run from inside the
+ * process, for {@link CompilerChoice}. HotSpot executes them in
+ * {@code com.sun.management.internal.DiagnosticCommandImpl.executeDiagnosticCommand}, a
+ * private native method of a package that {@code jdk.management} does not open; two ways in:
+ *
+ * <ul>
+ *   <li><b>opened</b> ({@code --add-opens jdk.management/com.sun.management.internal}, e.g.
+ *       from a launcher): the JDK's own factory makes the instance;
+ *   <li><b>not opened</b> (a plain {@code java -jar rt.jar} on JDK 17–22): the method is made
+ *       accessible through {@code sun.misc.Unsafe}, which {@code jdk.unsupported} exports to
+ *       every module; the command's native library is loaded as the JDK loads it, and the
+ *       instance is allocated without its constructor (the native method reads no field).
+ * </ul>
+ *
+ * <p>Why not the manifest's {@code Add-Opens}, which the first version used: the launcher
+ * applies it with the run's first lambdas, whose bootstrap costs 15–20 ms of every run, one
+ * that renders nothing included; and the JDK's factory bootstraps lambdas again (its
+ * {@code loadLibrary} calls). The second way costs 3–5 ms and no lambda. Nor the platform
+ * MBean server (the public way): it starts the JMX machinery, tens of milliseconds more.
+ *
+ * <p>From JDK 23 on, {@code Unsafe}'s memory access methods warn on standard error when first
+ * used (JEP 471, 498), so there only the first way is tried. Whatever fails, {@link #execute}
+ * returns null and nothing changes but speed.
+ */
+final class DiagnosticCommand {
+    private static final String IMPL = "com.sun.management.internal.DiagnosticCommandImpl";
+    /** The last feature release whose {@code sun.misc.Unsafe} memory access is silent. */
+    private static final int LAST_SILENT_UNSAFE = 22;
+
+    private DiagnosticCommand() {}
+
+    /** Runs {@code command} (as jcmd would) and returns the JVM's answer, or null where the command cannot be reached. */
+    static String execute(String command) {
+        try {
+            Class<?> impl = Class.forName(IMPL);
+            Method execute = impl.getDeclaredMethod("executeDiagnosticCommand", String.class);
+            Object instance = opened(execute) ? viaFactory(impl) : viaUnsafe(impl, execute);
+            return instance == null ? null : String.valueOf(execute.invoke(instance, command));
+        } catch (Exception | LinkageError e) {
+            return null;
+        }
+    }
+
+    private static boolean opened(Method m) {
+        try {
+            m.setAccessible(true);
+            return true;
+        } catch (RuntimeException e) { // InaccessibleObjectException: the package is not opened to rt
+            return false;
+        }
+    }
+
+    /** The JDK's own instance (the factory loads the command's native library). */
+    private static Object viaFactory(Class<?> impl) throws ReflectiveOperationException {
+        Class.forName("com.sun.management.internal.PlatformMBeanProviderImpl"); // its initialiser loads libmanagement_ext
+        Method get = impl.getDeclaredMethod("getDiagnosticCommandMBean");
+        get.setAccessible(true);
+        return get.invoke(null);
+    }
+
+    /** An instance reached through {@code sun.misc.Unsafe}, or null on a JDK where that would warn. */
+    private static Object viaUnsafe(Class<?> impl, Method execute) throws ReflectiveOperationException {
+        if (featureRelease() > LAST_SILENT_UNSAFE) return null;
+        Field f = sun.misc.Unsafe.class.getDeclaredField("theUnsafe");
+        f.setAccessible(true); // jdk.unsupported opens sun.misc
+        sun.misc.Unsafe unsafe = (sun.misc.Unsafe) f.get(null);
+        long override = overrideOffset(unsafe);
+        Method loadLibrary = Class.forName("jdk.internal.loader.BootLoader").getDeclaredMethod("loadLibrary", String.class);
+        unsafe.putBoolean(loadLibrary, override, true);
+        unsafe.putBoolean(execute, override, true);
+        loadLibrary.invoke(null, "management_ext"); // where the native method lives, loaded for the boot loader as the JDK does
+        return unsafe.allocateInstance(impl);
+    }
+
+    /**
+     * Where {@code AccessibleObject}'s {@code override} flag (what {@code setAccessible(true)}
+     * sets) lies in a {@code Method}: the one byte in which two copies of one method differ
+     * after one of them is made accessible the ordinary way.
+     */
+    private static long overrideOffset(sun.misc.Unsafe unsafe) throws ReflectiveOperationException {
+        Method a = DiagnosticCommand.class.getDeclaredMethod("featureRelease"), b = DiagnosticCommand.class.getDeclaredMethod("featureRelease");
+        a.setAccessible(true);
+        for (long offset = 8; offset < 64; offset++) {
+            if (unsafe.getByte(a, offset) != unsafe.getByte(b, offset)) return offset;
+        }
+        throw new NoSuchFieldException("AccessibleObject.override");
+    }
+
+    static int featureRelease() {
+        String v = System.getProperty("java.specification.version"); // "17"; "1.8" before 9
+        try {
+            return Integer.parseInt(v);
+        } catch (NumberFormatException e) {
+            return Integer.MAX_VALUE; // unknown: take no risk
+        }
+    }
+}
