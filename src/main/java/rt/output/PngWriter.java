@@ -15,12 +15,20 @@ import rt.render.Image;
  * class loading and set-up alone cost about 0.1 s of a 0.3 s run.
  *
  * <p>Each scanline uses filter 1 (Sub: each byte minus the byte one pixel to its left),
- * which suits the smooth gradients of rendered images, and deflate level 4, which
- * compresses nearly as well as the default level 6 at about half the time.
+ * which suits the smooth gradients of rendered images, and deflate level 1, zlib's fastest:
+ * on the course renders and staged models (bench/png-cold.py) its files are 10–25 % larger
+ * than level 4's, and its deflate 2–4 times as fast (512²: 1.5–3 ms against 3–6 ms).
+ *
+ * <p>A cold process pays mostly for the filter loop while it is interpreted, about 150 ns a
+ * pixel: a loop is compiled on stack only after some 60,000 iterations. So the loop over a
+ * row hands {@link #RUN} pixels at a time to a method of their own, which is compiled after
+ * its first 200 calls: filtering a 512² render takes 3 ms of CPU instead of 7.5.
  */
 public final class PngWriter {
     private static final byte[] SIGNATURE = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    static final int DEFLATE_LEVEL = 4;
+    static final int DEFLATE_LEVEL = 1;
+    /** Pixels filtered by one call of {@link #subRun}. */
+    static final int RUN = 16;
 
     private PngWriter() {}
 
@@ -45,27 +53,19 @@ public final class PngWriter {
         try {
             int[] rgb = image.rgb();
             byte[] line = new byte[1 + 3 * w];
-            byte[] buf = new byte[1 << 16];
+            line[0] = 1; // Sub
             byte[] idat = new byte[Math.max(1 << 16, w * h / 4)];
             int idatLength = 0;
             for (int y = 0; y < h; y++) {
-                line[0] = 1; // Sub
-                int prev = 0;
-                for (int x = 0, o = 1, p = y * w; x < w; x++, o += 3) {
-                    int c = rgb[p + x];
-                    line[o] = (byte) ((c >>> 16) - (prev >>> 16));
-                    line[o + 1] = (byte) ((c >>> 8) - (prev >>> 8));
-                    line[o + 2] = (byte) (c - prev);
-                    prev = c;
-                }
+                int p = y * w, x = 0, o = 1, prev = 0;
+                for (; x + RUN <= w; x += RUN, o += 3 * RUN) prev = subRun(rgb, p + x, RUN, prev, line, o);
+                subRun(rgb, p + x, w - x, prev, line, o);
                 deflater.setInput(line);
                 boolean last = y == h - 1;
                 if (last) deflater.finish();
                 do {
-                    int n = deflater.deflate(buf);
-                    if (idatLength + n > idat.length) idat = Arrays.copyOf(idat, Math.max(2 * idat.length, idatLength + n));
-                    System.arraycopy(buf, 0, idat, idatLength, n);
-                    idatLength += n;
+                    if (idatLength == idat.length) idat = Arrays.copyOf(idat, 2 * idat.length);
+                    idatLength += deflater.deflate(idat, idatLength, idat.length - idatLength);
                 } while (last ? !deflater.finished() : !deflater.needsInput());
             }
             chunk(out, "IDAT", idat, idatLength);
@@ -74,6 +74,21 @@ public final class PngWriter {
         }
         chunk(out, "IEND", new byte[0], 0);
         out.flush();
+    }
+
+    /**
+     * Sub-filters the n pixels from rgb[p] into line[o...], pixel p − 1 being {@code prev};
+     * returns the last pixel.
+     */
+    private static int subRun(int[] rgb, int p, int n, int prev, byte[] line, int o) {
+        for (int k = 0; k < n; k++, o += 3) {
+            int c = rgb[p + k];
+            line[o] = (byte) ((c >>> 16) - (prev >>> 16));
+            line[o + 1] = (byte) ((c >>> 8) - (prev >>> 8));
+            line[o + 2] = (byte) (c - prev);
+            prev = c;
+        }
+        return prev;
     }
 
     private static void chunk(OutputStream out, String type, byte[] data, int length) throws IOException {

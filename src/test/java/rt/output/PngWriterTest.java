@@ -32,7 +32,8 @@ class PngWriterTest {
     @Test
     void randomImagesOfAwkwardSizesRoundTrip() throws IOException {
         SplittableRandom r = new SplittableRandom(7);
-        int[][] sizes = {{1, 1}, {3, 2}, {37, 19}, {256, 1}, {1, 300}, {300, 200}};
+        // widths about multiples of PngWriter.RUN, the pixels filtered a call
+        int[][] sizes = {{1, 1}, {3, 2}, {15, 3}, {16, 2}, {17, 4}, {32, 1}, {33, 5}, {37, 19}, {256, 1}, {1, 300}, {300, 200}};
         for (int[] s : sizes) {
             int[] rgb = new int[s[0] * s[1]];
             for (int i = 0; i < rgb.length; i++) rgb[i] = r.nextInt(1 << 24);
