@@ -40,24 +40,24 @@ final class DiagnosticCommand {
         try {
             Class<?> impl = Class.forName(IMPL);
             Method execute = impl.getDeclaredMethod("executeDiagnosticCommand", String.class);
-            Object instance = opened(execute) ? viaFactory(impl) : viaUnsafe(impl, execute);
+            Object instance = opened(impl) ? viaFactory(impl, execute) : viaUnsafe(impl, execute);
             return instance == null ? null : String.valueOf(execute.invoke(instance, command));
         } catch (Exception | LinkageError e) {
             return null;
         }
     }
 
-    private static boolean opened(Method m) {
-        try {
-            m.setAccessible(true);
-            return true;
-        } catch (RuntimeException e) { // InaccessibleObjectException: the package is not opened to rt
-            return false;
-        }
+    /**
+     * Whether the command's package is opened to rt. Asked, not tried: a refused
+     * {@code setAccessible} builds its message with a stream, the run's first lambda.
+     */
+    private static boolean opened(Class<?> impl) {
+        return impl.getModule().isOpen(impl.getPackageName(), DiagnosticCommand.class.getModule());
     }
 
     /** The JDK's own instance (the factory loads the command's native library). */
-    private static Object viaFactory(Class<?> impl) throws ReflectiveOperationException {
+    private static Object viaFactory(Class<?> impl, Method execute) throws ReflectiveOperationException {
+        execute.setAccessible(true);
         Class.forName("com.sun.management.internal.PlatformMBeanProviderImpl"); // its initialiser loads libmanagement_ext
         Method get = impl.getDeclaredMethod("getDiagnosticCommandMBean");
         get.setAccessible(true);
