@@ -1,7 +1,10 @@
 package rt.parse;
 
+import java.io.FileInputStream;
+import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.InputStream;
+import java.nio.file.FileSystems;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -45,7 +48,7 @@ public final class SourceInput extends InputStream {
         List<InputStream> streams = new ArrayList<>();
         try {
             for (Path f : files) {
-                streams.add(Files.newInputStream(f));
+                streams.add(openFile(f));
                 names.add(f.toString());
             }
         } catch (IOException e) {
@@ -53,6 +56,24 @@ public final class SourceInput extends InputStream {
             throw e;
         }
         return new SourceInput(names, streams);
+    }
+
+    /**
+     * {@code Files.newInputStream(f)}, opened as a {@link FileInputStream} where it can be: that
+     * class is loaded at every JVM's start, the channel classes behind {@code Files} are some
+     * twenty more classes to load. Where it fails, {@code Files} opens it, and so throws the
+     * exception (and message) it always did, or opens what the other would not (a folder,
+     * whose read then fails as it always did).
+     */
+    static InputStream openFile(Path f) throws IOException {
+        if (f.getFileSystem() == FileSystems.getDefault()) {
+            try {
+                return new FileInputStream(f.toFile());
+            } catch (FileNotFoundException e) {
+                // Files says why, as it always did
+            }
+        }
+        return Files.newInputStream(f);
     }
 
     /** Named parts over given streams (tests, the window's re-reads). */
