@@ -1,10 +1,9 @@
 package rt.cli;
 
+import java.io.File;
+import java.io.FileOutputStream;
+import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.FileAlreadyExistsException;
-import java.nio.file.Files;
-import java.nio.file.Path;
-import java.nio.file.StandardOpenOption;
 import rt.render.RenderOptions;
 import rt.scene.Scene;
 
@@ -95,41 +94,37 @@ final class CompilerChoice {
 
     /** Tells the JVM to compile methods matching {@code patterns} (directive syntax, comma-separated) with C1 only; false where it cannot. */
     static boolean keepToC1(String patterns) {
-        Path directive = null;
+        File directive = null;
         try {
             directive = writeDirective("[{ match: [" + patterns + "], c2: { Exclude: true } }]");
             String answer = DiagnosticCommand.execute("Compiler.directives_add " + directive);
             return answer != null && answer.contains("1 compiler directives added");
-        } catch (java.io.IOException e) {
+        } catch (IOException e) {
             return false;
         } finally {
-            if (directive != null) {
-                try {
-                    Files.deleteIfExists(directive); // the JVM has parsed it
-                } catch (java.io.IOException ignored) {
-                    // a temporary file left behind is harmless
-                }
-            }
+            if (directive != null) directive.delete(); // the JVM has parsed it; one left behind would be harmless
         }
     }
 
     /**
      * Writes {@code text} to a new file in the temporary folder, named by the clock and created
-     * exclusively: it fails rather than open a file or link that is there, and a name another
-     * process has taken is tried again with a new one. Not {@code Files.createTempFile}: its
-     * random name initialises {@code SecureRandom} and the security providers, 25–30 ms of a
-     * run; nor the process id, which {@code ProcessHandle} gets by starting a thread pool.
+     * exclusively ({@code File.createNewFile}: it fails rather than open a file or link that is
+     * there), a name another process has taken tried again with a new one. Not
+     * {@code Files.createTempFile}: its random name initialises {@code SecureRandom} and the
+     * security providers, 25–30 ms of a run; nor the process id, which {@code ProcessHandle}
+     * gets by starting a thread pool; nor {@code Files.newOutputStream}: twenty channel classes.
      */
-    static Path writeDirective(String text) throws java.io.IOException {
-        Path dir = Path.of(System.getProperty("java.io.tmpdir"));
+    static File writeDirective(String text) throws IOException {
+        File dir = new File(System.getProperty("java.io.tmpdir"));
         for (int attempt = 0; ; attempt++) {
-            Path file = dir.resolve("rt-c1-" + Long.toHexString(System.nanoTime()) + ".json");
-            try (java.io.OutputStream out = Files.newOutputStream(file, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE)) {
-                out.write(text.getBytes(StandardCharsets.US_ASCII));
+            File file = new File(dir, "rt-c1-" + Long.toHexString(System.nanoTime()) + ".json");
+            if (file.createNewFile()) {
+                try (FileOutputStream out = new FileOutputStream(file)) {
+                    out.write(text.getBytes(StandardCharsets.US_ASCII));
+                }
                 return file;
-            } catch (FileAlreadyExistsException e) {
-                if (attempt == 9) throw e;
             }
+            if (attempt == 9) throw new IOException("no new file name in " + dir);
         }
     }
 }

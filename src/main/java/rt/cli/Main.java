@@ -269,7 +269,7 @@ public final class Main implements Callable<Integer> {
 
         try (OutputStream out = target == null
                 ? new BufferedOutputStream(new FileOutputStream(FileDescriptor.out), 1 << 16)
-                : new BufferedOutputStream(Files.newOutputStream(target), 1 << 16)) {
+                : new BufferedOutputStream(create(target), 1 << 16)) {
             PngWriter.write(image, out);
         } catch (IOException e) {
             err.println(prefix + "cannot write the image" + (target == null ? "" : " to " + target) + ": " + e.getMessage());
@@ -287,6 +287,22 @@ public final class Main implements Callable<Integer> {
                     r.total() / (renderNanos / 1e3));
         }
         return ExitCode.OK;
+    }
+
+    /**
+     * {@code Files.newOutputStream(target)}, as a {@link FileOutputStream} where it can be (no
+     * channel classes to load); where that fails, {@code Files} tries, and so throws the
+     * exception, and message, it always did.
+     */
+    static OutputStream create(Path target) throws IOException {
+        if (target.getFileSystem() == java.nio.file.FileSystems.getDefault()) {
+            try {
+                return new FileOutputStream(target.toFile());
+            } catch (java.io.FileNotFoundException e) {
+                // Files says why
+            }
+        }
+        return Files.newOutputStream(target);
     }
 
     /** The window on the input just read, or null (said why) when there is no display. */

@@ -159,4 +159,23 @@ class MainTest {
         assertThat(Files.readAllBytes(adaptive)).isNotEqualTo(Files.readAllBytes(one)); // the sphere's edge is smoothed
         assertThat(err.toString()).isEmpty();
     }
+
+    /** The input and output are opened with java.io where they can be: where they cannot, the messages are those of java.nio.file, as before. */
+    @Test
+    void filesThatCannotBeOpenedAreReportedAsNioReportsThem() throws IOException {
+        Path sceneFile = scene("vv 0 0 -5 1 0 0\nss 0\n");
+        Path missingDir = tmp.resolve("nowhere").resolve("out.png");
+        assertThat(run("-o", missingDir.toString(), sceneFile.toString())).isEqualTo(ExitCode.IO);
+        assertThat(err.toString()).isEqualTo("rt: cannot write the image to " + missingDir + ": " + missingDir + System.lineSeparator());
+        err.reset();
+        Path folder = Files.createDirectory(tmp.resolve("folder"));
+        assertThat(run("-o", folder.toString(), sceneFile.toString())).isEqualTo(ExitCode.IO);
+        assertThat(err.toString()).isEqualTo("rt: cannot write the image to " + folder + ": " + folder + ": Is a directory" + System.lineSeparator());
+        err.reset();
+        assertThat(run("-o", tmp.resolve("x.png").toString(), folder.toString())).isEqualTo(ExitCode.IO);
+        assertThat(err.toString()).isEqualTo("rt: cannot read the input: Is a directory" + System.lineSeparator());
+        err.reset();
+        assertThat(run("-o", tmp.resolve("x.png").toString(), tmp.resolve("missing.rts").toString())).isEqualTo(ExitCode.IO);
+        assertThat(err.toString()).isEqualTo("rt: cannot read " + tmp.resolve("missing.rts") + ": no such file" + System.lineSeparator());
+    }
 }
