@@ -71,6 +71,24 @@
         </configuration>
       </plugin>
       <plugin>
+        <!-- the help text without starting picocli: picocli renders it into a resource at build time (rt.cli.HelpText) -->
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <version>3.5.0</version>
+        <executions>
+          <execution>
+            <id>help-text</id>
+            <phase>process-classes</phase>
+            <goals><goal>java</goal></goals>
+            <configuration>
+              <mainClass>rt.cli.HelpText</mainClass>
+              <arguments><argument>${project.build.outputDirectory}/rt/cli</argument></arguments>
+              <classpathScope>compile</classpathScope>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>

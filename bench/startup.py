@@ -3,6 +3,7 @@
 
   bench/startup.py [--runs N] [--jar A.jar [--jar B.jar ...]] [--scene NAME=FILE ...] [--args '...'] [--no-floor]
   bench/startup.py --cmd NAME='java -XX:... -jar target/rt.jar' ...   (any commands; the scene on stdin)
+  bench/startup.py --no-output --scene none=/dev/null --args --help   (--help, --version: no -o)
 
 Each round runs every command once, one after the other (the floor, then every jar on every
 scene), so load from other users of the machine falls on all alike. Prints, per command, the
@@ -58,6 +59,7 @@ def main():
     ap.add_argument("--scene", action="append", help="NAME=FILE (repeatable; default: empty, 1s, 3s-with-checks)")
     ap.add_argument("--args", default="", help="extra rt arguments, e.g. '--size 2048x2048'")
     ap.add_argument("--no-floor", action="store_true")
+    ap.add_argument("--no-output", action="store_true", help="no -o FILE (for --help, --version)")
     a = ap.parse_args()
     os.makedirs(OUT, exist_ok=True)
     empty = os.path.join(OUT, "empty.rts")
@@ -81,7 +83,7 @@ def main():
         commands["JVM floor"] = (floor_command(), None)
     for sname, sfile in scenes.items():
         for rname, argv in runners.items():
-            commands[f"{sname} | {rname}"] = (argv + shlex.split(a.args) + ["-o", png], sfile)
+            commands[f"{sname} | {rname}"] = (argv + shlex.split(a.args) + ([] if a.no_output else ["-o", png]), sfile)
     times = {k: [] for k in commands}
     load = [os.getloadavg()[0]]
     for _ in range(a.runs):

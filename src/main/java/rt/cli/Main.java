@@ -110,6 +110,12 @@ public final class Main implements Callable<Integer> {
 
     Main(PrintStream err) { this.err = err; }
 
+    /** With {@code threads} as the default of --threads (and so in --help) instead of this machine's cores. */
+    Main(PrintStream err, int threads) {
+        this(err);
+        this.threads = threads;
+    }
+
     public static void main(String[] args) {
         CompilerChoice.steerThisProcess();
         System.exit(run(args, System.out, System.err));
@@ -124,9 +130,22 @@ public final class Main implements Callable<Integer> {
      * returns the exit status.
      */
     public static int run(String[] args, PrintStream out, PrintStream err) {
+        if (FastPath.helpOrVersion(args, out)) return ExitCode.OK;
         Main direct = FastPath.parse(args, err);
         if (direct != null) return direct.callReportingErrors();
-        CommandLine cl = new CommandLine(new Main(err));
+        try {
+            return commandLine(new Main(err), out, err).execute(args);
+        } catch (Error e) { // picocli hands on Errors; no stack trace reaches the user
+            return crashed(e, err);
+        }
+    }
+
+    /**
+     * rt's command line as picocli runs it: {@code main} with its subcommands and handlers.
+     * {@link HelpText} renders its --help from this too, so what is added here shows there.
+     */
+    static CommandLine commandLine(Main main, PrintStream out, PrintStream err) {
+        CommandLine cl = new CommandLine(main);
         cl.addSubcommand("compare", new CompareCommand(out, err));
         cl.setOut(new java.io.PrintWriter(out, true));
         cl.setErr(new java.io.PrintWriter(err, true));
@@ -146,11 +165,7 @@ public final class Main implements Callable<Integer> {
             err.println("Try '" + name + " --help' for the options.");
             return ExitCode.USAGE;
         });
-        try {
-            return cl.execute(args);
-        } catch (Error e) { // picocli hands on Errors; no stack trace reaches the user
-            return crashed(e, err);
-        }
+        return cl;
     }
 
     /** The one-line report of a failure inside rt (a bug, or memory too small for the scene). */
@@ -362,6 +377,25 @@ public final class Main implements Callable<Integer> {
     static final class FastPath {
         private FastPath() {}
 
+        /**
+         * {@code --help} or {@code --version} alone: written as picocli writes them, without
+         * picocli's start (170 classes, reflection; 0.3-0.4 s): the help as picocli rendered it
+         * when rt was built ({@link HelpText}), the version from {@link Version}. False where
+         * that cannot be sure to be picocli's text, and then picocli writes it.
+         */
+        static boolean helpOrVersion(String[] args, PrintStream out) {
+            if (args.length != 1) return false;
+            String text = switch (args[0]) {
+                case "-h", "--help" -> HelpText.forThisProcess();
+                case "-V", "--version" -> Version.plainText();
+                default -> null;
+            };
+            if (text == null) return false;
+            out.print(text);
+            out.flush();
+            return true;
+        }
+
         static Main parse(String[] args, PrintStream err) {
             Main m = new Main(err);
             try {
@@ -450,6 +484,20 @@ public final class Main implements Callable<Integer> {
         public String[] getVersion() {
             String v = Main.class.getPackage().getImplementationVersion();
             return new String[] {"rt " + (v == null ? "(development build)" : v)};
+        }
+
+        /**
+         * What picocli prints for --version, each line of {@link #getVersion} and a line end,
+         * where a line is plain text; null where picocli would read a line as more (a format
+         * with '%', markup with "@|").
+         */
+        static String plainText() {
+            StringBuilder b = new StringBuilder();
+            for (String line : new Version().getVersion()) {
+                if (line.indexOf('%') >= 0 || line.contains("@|")) return null;
+                b.append(line).append(System.lineSeparator());
+            }
+            return b.toString();
         }
     }
 }
