@@ -419,7 +419,10 @@ public final class Main implements Callable<Integer> {
                             }
                             if (value.isEmpty() || value.startsWith("-")) return null;
                             switch (a) {
-                                case "--size" -> m.size = new SizeConverter().convert(value);
+                                case "--size" -> {
+                                    m.size = Size.parse(value);
+                                    if (m.size == null) return null; // picocli says why
+                                }
                                 case "--threads" -> m.threads = Integer.parseInt(value);
                                 case "--spp" -> m.samples = Integer.parseInt(value);
                                 case "--threshold" -> m.threshold = Double.parseDouble(value);
@@ -459,12 +462,9 @@ public final class Main implements Callable<Integer> {
     }
 
     /** An image size in pixels. */
-    record Size(int width, int height) {}
-
-    /** Parses {@code WxH}. */
-    static final class SizeConverter implements CommandLine.ITypeConverter<Size> {
-        @Override
-        public Size convert(String value) {
+    record Size(int width, int height) {
+        /** {@code WxH}, or null if it is not an image size (the fast path's parser: no picocli class). */
+        static Size parse(String value) {
             String[] parts = value.toLowerCase(java.util.Locale.ROOT).split("x");
             try {
                 if (parts.length == 2) {
@@ -472,8 +472,18 @@ public final class Main implements Callable<Integer> {
                     if (w >= 1 && h >= 1 && (long) w * h <= 1L << 28) return new Size(w, h);
                 }
             } catch (NumberFormatException ignored) {
-                // reported below
+                // not a size
             }
+            return null;
+        }
+    }
+
+    /** Parses {@code WxH}. */
+    static final class SizeConverter implements CommandLine.ITypeConverter<Size> {
+        @Override
+        public Size convert(String value) {
+            Size s = Size.parse(value);
+            if (s != null) return s;
             throw new CommandLine.TypeConversionException("'" + value + "' is not an image size WxH"
                     + " (for example 512x512; each at least 1, at most 2^28 pixels in all)");
         }
