@@ -140,6 +140,33 @@
           </execution>
         </executions>
       </plugin>
+      <plugin>
+        <!-- rt.jar rewritten with stored (uncompressed) entries and no folder entries: at each
+             start the JVM scans the central directory (one entry fewer per folder) and inflates
+             each class it loads; -6 % of the main thread's instructions on the empty scene
+             (docs/performance.md, Start-up). The manifest stays the first entry. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-antrun-plugin</artifactId>
+        <version>3.1.0</version>
+        <executions>
+          <execution>
+            <id>stored-jar</id>
+            <phase>package</phase>
+            <goals><goal>run</goal></goals>
+            <configuration>
+              <target>
+                <unzip src="${project.build.directory}/rt.jar" dest="${project.build.directory}/rt-jar"/>
+                <delete file="${project.build.directory}/rt.jar"/>
+                <jar destfile="${project.build.directory}/rt.jar" compress="false" filesonly="true"
+                     manifest="${project.build.directory}/rt-jar/META-INF/MANIFEST.MF">
+                  <fileset dir="${project.build.directory}/rt-jar" excludes="META-INF/MANIFEST.MF"/>
+                </jar>
+                <delete dir="${project.build.directory}/rt-jar"/>
+              </target>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
   <profiles>
