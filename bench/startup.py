@@ -18,17 +18,10 @@ decides anything.
 """
 import argparse, os, shlex, statistics, subprocess, sys, time
 
+from suite import shared  # ../shared/NAME beside the checkout or a worktree
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.path.join(ROOT, "bench-out")
-
-
-def shared(name):
-    d = ROOT
-    while os.path.dirname(d) != d:
-        d = os.path.dirname(d)
-        if os.path.isdir(os.path.join(d, "shared", name)):
-            return os.path.join(d, "shared", name)
-    return os.path.join(os.path.dirname(ROOT), "shared", name)
 
 
 def floor_command():
