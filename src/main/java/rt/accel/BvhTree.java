@@ -27,9 +27,8 @@ import java.util.Arrays;
  * is a leaf has no interior node ({@link #rootCount} &gt; 0).
  *
  * <p>The build keeps, per bin, the bounds of the boxes and of their centroids, so a node's
- * children get both without another pass; above {@link #PARALLEL_BUILD} boxes the root's
- * two subtrees are built on two threads (into separate arrays joined afterwards, so the
- * tree is the same either way).
+ * children get both without another pass; above {@link #PARALLEL_BUILD} boxes subtrees are
+ * built on all cores (see {@link #build}), and the tree is the same either way.
  */
 public final class BvhTree {
     private static final int BINS = 16;
@@ -83,6 +82,12 @@ public final class BvhTree {
      * Builds over boxes 0..n−1, box i at bounds[6i..6i+5] (min x y z, max x y z). The build
      * reorders {@code bounds} along with the ids (so every pass reads memory in order): the
      * caller hands the array over.
+     *
+     * <p>Above {@link #PARALLEL_BUILD} boxes, subtrees of more than {@link #FORK_AT} boxes are
+     * built as tasks of their own on all cores (Wald 2007's parallelism over subtrees). A
+     * subtree's nodes, its splits and the order of its leaves depend only on its own range,
+     * so the tree is the same as a build on one thread, node for node: each task numbers its
+     * nodes as if alone, and {@link Task#place} lays them out in the one depth-first order.
      */
     static BvhTree build(float[] bounds, int n) {
         int[] order = new int[n];
@@ -94,46 +99,135 @@ public final class BvhTree {
             grow(rootBox, 0, bounds, 6 * p);
             growCentroid(rootCentroids, 0, bounds, 6 * p);
         }
-        Builder b = new Builder(bounds, order, n);
-        if (n == 0) return new BvhTree(b.nodes, 0, order, rootBox, 0);
+        if (n == 0) return new BvhTree(new int[0], 0, order, rootBox, 0);
+        Task root = new Task(bounds, order, 0, n, 0, rootBox, rootCentroids, n >= PARALLEL_BUILD);
         if (n < PARALLEL_BUILD) {
-            int root = b.node(0, n, 0, rootBox, rootCentroids);
-            return new BvhTree(b.nodes, b.count, order, rootBox, root < 0 ? n : 0);
+            root.compute();
+        } else {
+            java.util.concurrent.ForkJoinPool pool = new java.util.concurrent.ForkJoinPool(
+                    Runtime.getRuntime().availableProcessors());
+            try {
+                pool.invoke(root);
+            } finally {
+                pool.shutdown();
+            }
         }
-        // split the root here, then build the two subtrees at once
-        float[][] c = b.scratch[0];
-        int mid = n <= LEAF_AT_ONCE ? -1 : b.split(0, n, rootBox, rootCentroids, c[0], c[1], c[2], c[3]);
-        if (mid < 0) return new BvhTree(b.nodes, 0, order, rootBox, n);
-        int root = b.alloc(), rootAxis = b.splitAxis;
-        Builder right = new Builder(bounds, order, n - mid);
-        Thread worker = new Thread(() -> right.fill(-1, 1, mid, n, 1, c[2], c[3]), "rt-bvh-build");
-        worker.start();
-        b.fill(root, 0, 0, mid, 1, c[0], c[1]);
-        try {
-            worker.join();
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted while building the BVH", e);
+        if (root.root < 0) return new BvhTree(new int[0], 0, order, rootBox, n);
+        int total = root.total();
+        int[] nodes = new int[NODE * total];
+        root.place(nodes, 0);
+        return new BvhTree(nodes, total, order, rootBox, 0);
+    }
+
+    /** Subtrees of more than this many boxes are built as tasks of their own (in a parallel build). */
+    static final int FORK_AT = 1 << 12;
+
+    /**
+     * The build of the subtree over order[from, to): its own interior nodes in depth-first
+     * order, as a build on one thread would number them, less the subtrees it gave to tasks
+     * of their own ({@link #kids}); the node where a child task's subtree would have begun is
+     * its place ({@link #kidAt}). In {@link #nodes}, a reference to a child task's root is
+     * −1 − (its index in kids).
+     */
+    static final class Task extends java.util.concurrent.RecursiveAction {
+        final float[] bounds;
+        final int[] order;
+        final int from, to, depth;
+        final float[] nb, cb;
+        final boolean fork;
+        int[] nodes = new int[0];
+        int count;
+        /** The subtree's root: 0 (its first node) or −1 when it is a leaf. */
+        int root;
+        Task[] kids = new Task[0];
+        int[] kidAt = new int[0];
+        int kidCount;
+
+        Task(float[] bounds, int[] order, int from, int to, int depth, float[] nb, float[] cb, boolean fork) {
+            this.bounds = bounds;
+            this.order = order;
+            this.from = from;
+            this.to = to;
+            this.depth = depth;
+            this.nb = nb;
+            this.cb = cb;
+            this.fork = fork;
         }
-        // the right builder's slot for the root's right child is its node -1: append its nodes
-        int offset = b.count;
-        b.ensure(offset + right.count);
-        System.arraycopy(right.nodes, 0, b.nodes, NODE * offset, NODE * right.count);
-        for (int i = offset; i < offset + right.count; i++) {
-            int o = NODE * i;
-            if (b.nodes[o + 14] >>> 2 == 0) b.nodes[o + 12] += offset;
-            if (b.nodes[o + 15] == 0) b.nodes[o + 13] += offset;
+
+        @Override
+        protected void compute() {
+            Builder b = new Builder(this);
+            root = b.node(from, to, depth, nb, cb);
+            nodes = b.nodes;
+            count = b.count;
+            for (int k = 0; k < kidCount; k++) {
+                Task kid = kids[k];
+                kid.join();
+                if (kid.root < 0) { // a leaf after all: the parent's slot says so directly
+                    int o = NODE * kid.parent;
+                    nodes[o + 12 + kid.slot] = kid.from;
+                    if (kid.slot == 0) nodes[o + 14] = (kid.to - kid.from) << 2 | (nodes[o + 14] & 3);
+                    else nodes[o + 15] = kid.to - kid.from;
+                }
+            }
         }
-        b.count += right.count;
-        System.arraycopy(right.rootSlot, 0, b.nodes, NODE * root + 6, 6);
-        int rightRef = right.rootSlot[6] < 0 ? mid : right.rootSlot[6] + offset;
-        b.nodes[NODE * root + 13] = rightRef;
-        b.nodes[NODE * root + 15] = right.rootSlot[6] < 0 ? n - mid : 0;
-        b.nodes[NODE * root + 14] |= rootAxis;
-        return new BvhTree(b.nodes, b.count, order, rootBox, 0);
+
+        /** The parent node (in the parent task's numbering) and slot this task's root fills. */
+        int parent, slot;
+
+        /** Interior nodes of the whole subtree, child tasks' included. */
+        int total() {
+            int t = count;
+            for (int k = 0; k < kidCount; k++) if (kids[k].root >= 0) t += kids[k].total();
+            return t;
+        }
+
+        /** Writes the subtree's nodes into out from node {@code base} on, in depth-first order. */
+        void place(int[] out, int base) {
+            // where each child task's subtree begins: after the own nodes before its place and the subtrees placed before it
+            int[] kidBase = new int[kidCount], kidTotal = new int[kidCount];
+            int shift = 0;
+            for (int k = 0; k < kidCount; k++) {
+                kidTotal[k] = kids[k].root >= 0 ? kids[k].total() : 0;
+                kidBase[k] = base + kidAt[k] + shift;
+                shift += kidTotal[k];
+            }
+            int k = 0;
+            shift = 0;
+            for (int i = 0; i < count; i++) {
+                while (k < kidCount && kidAt[k] <= i) shift += kidTotal[k++];
+                int o = NODE * i, g = NODE * (base + i + shift);
+                System.arraycopy(nodes, o, out, g, NODE);
+                if (nodes[o + 14] >>> 2 == 0) out[g + 12] = global(nodes[o + 12], base, kidBase, kidTotal);
+                if (nodes[o + 15] == 0) out[g + 13] = global(nodes[o + 13], base, kidBase, kidTotal);
+            }
+            for (int j = 0; j < kidCount; j++) if (kids[j].root >= 0) kids[j].place(out, kidBase[j]);
+            nodes = null; // placed: its memory can go
+        }
+
+        /** The final index of interior child reference r. */
+        private int global(int r, int base, int[] kidBase, int[] kidTotal) {
+            if (r < 0) return kidBase[-1 - r];
+            int shift = 0;
+            for (int k = 0; k < kidCount && kidAt[k] <= r; k++) shift += kidTotal[k];
+            return base + r + shift;
+        }
+
+        void addKid(Task t) {
+            if (kidCount == kids.length) {
+                kids = Arrays.copyOf(kids, Math.max(4, 2 * kidCount));
+                kidAt = Arrays.copyOf(kidAt, kids.length);
+            }
+            kids[kidCount] = t;
+            kidAt[kidCount++] = t.parentCount;
+        }
+
+        /** The own node count at the moment this task was made: where its subtree goes among the parent's nodes. */
+        int parentCount;
     }
 
     private static final class Builder {
+        final Task task;
         final float[] bounds;
         final int[] order;
         int[] nodes;
@@ -141,20 +235,29 @@ public final class BvhTree {
         int splitAxis;
         double bestCost;
         /** Per depth: the children's box and centroid bounds (left box, left centroids, right box, right centroids). */
-        final float[][][] scratch = new float[MAX_DEPTH + 1][4][6];
-        /** For a builder of a subtree with no parent node here: its root's box bits and interior index (−1: a leaf). */
-        final int[] rootSlot = new int[7];
+        final float[][][] scratch = new float[MAX_DEPTH + 1][][];
         // scratch for binning: per bin the box bounds and the centroid bounds
         final float[] binBox = new float[6 * BINS], binCentroids = new float[6 * BINS];
         final int[] binCount = new int[BINS];
         final float[] rightBox = new float[6 * BINS], sweepBox = new float[6];
         final int[] rightCount = new int[BINS];
+        /** The bins that hold a box, ascending, after {@link #sweep}. */
+        final int[] used = new int[BINS];
+        int usedCount;
 
-        Builder(float[] bounds, int[] order, int n) {
-            this.bounds = bounds;
-            this.order = order;
-            // grows if needed: with leaves of up to 4 (3.4 on average) a tree has 0.29–0.32 n interior nodes
-            nodes = new int[NODE * (int) Math.min(Integer.MAX_VALUE / NODE, 16 + 8L * n / 25)];
+        Builder(Task task) {
+            this.task = task;
+            this.bounds = task.bounds;
+            this.order = task.order;
+            int n = task.to - task.from;
+            // grows if needed: with leaves of up to 4 (3.4 on average) a tree has 0.29–0.32 n interior nodes;
+            // a task that hands its big subtrees on keeps few of its own
+            int own = task.fork ? Math.min(n, 4 * FORK_AT) : n;
+            nodes = new int[NODE * (int) Math.min(Integer.MAX_VALUE / NODE, 16 + 8L * own / 25)];
+            for (int k = 0; k < BINS; k++) {
+                empty(binBox, 6 * k);
+                empty(binCentroids, 6 * k);
+            }
         }
 
         int alloc() {
@@ -164,7 +267,13 @@ public final class BvhTree {
 
         void ensure(int need) {
             if (NODE * (long) need <= nodes.length) return;
-            nodes = Arrays.copyOf(nodes, (int) Math.min(Integer.MAX_VALUE, Math.max(NODE * (long) need, nodes.length * 5L / 4)));
+            nodes = Arrays.copyOf(nodes, (int) Math.min(Integer.MAX_VALUE, Math.max(NODE * (long) need, nodes.length * 3L / 2)));
+        }
+
+        float[][] scratch(int depth) {
+            float[][] c = scratch[depth];
+            if (c == null) c = scratch[depth] = new float[4][6];
+            return c;
         }
 
         /**
@@ -174,7 +283,7 @@ public final class BvhTree {
         int node(int from, int to, int depth, float[] nb, float[] cb) {
             int n = to - from;
             if (n <= LEAF_AT_ONCE || depth >= MAX_DEPTH) return -1;
-            float[][] c = scratch[depth];
+            float[][] c = scratch(depth);
             int mid = split(from, to, nb, cb, c[0], c[1], c[2], c[3]);
             if (mid < 0) return -1;
             int me = alloc();
@@ -185,14 +294,24 @@ public final class BvhTree {
             return me;
         }
 
-        /** Builds child {@code slot} (0 left, 1 right) of interior node {@code parent} (−1: {@link #rootSlot}) over order[from, to). */
+        /** Builds child {@code slot} (0 left, 1 right) of interior node {@code parent} over order[from, to). */
         void fill(int parent, int slot, int from, int to, int depth, float[] nb, float[] cb) {
-            int child = node(from, to, depth, nb, cb);
-            if (parent < 0) {
-                for (int k = 0; k < 6; k++) rootSlot[k] = Float.floatToRawIntBits(nb[k]);
-                rootSlot[6] = child;
+            if (task.fork && to - from > FORK_AT && depth < MAX_DEPTH) {
+                // its own task: the box is known now, the reference once the task has decided
+                Task t = new Task(bounds, order, from, to, depth, nb.clone(), cb.clone(), true);
+                t.parent = parent;
+                t.slot = slot;
+                t.parentCount = count;
+                task.addKid(t);
+                int o = NODE * parent;
+                for (int k = 0; k < 6; k++) nodes[o + 6 * slot + k] = Float.floatToRawIntBits(nb[k]);
+                nodes[o + 12 + slot] = -task.kidCount;
+                if (slot == 0) nodes[o + 14] = 0;
+                else nodes[o + 15] = 0;
+                t.fork();
                 return;
             }
+            int child = node(from, to, depth, nb, cb);
             int o = NODE * parent; // read after the recursion: it may have grown the array
             for (int k = 0; k < 6; k++) nodes[o + 6 * slot + k] = Float.floatToRawIntBits(nb[k]);
             nodes[o + 12 + slot] = child < 0 ? from : child;
@@ -227,57 +346,85 @@ public final class BvhTree {
             int stride = n > SAMPLED_ABOVE ? n / SAMPLES : 1;
             int split = sweep(from, to, ax, lo, scale, stride);
             if (split < 0 && stride > 1) split = sweep(from, to, ax, lo, scale, stride = 1);
-            if (split < 0) return -1;
-            if (stride > 1) return partitionBounding(from, to, ax, lo, scale, split, lb, lc, rb, rc);
+            if (split < 0) {
+                clearBins();
+                return -1;
+            }
+            if (stride > 1) {
+                clearBins();
+                return partitionBounding(from, to, ax, lo, scale, split, lb, lc, rb, rc);
+            }
             double parentArea = area(nb, 0);
             // SAH: traversal cost 1 against intersecting every primitive of a leaf
             double splitCost = 1 + (parentArea > 0 ? bestCost / parentArea : n);
-            if (n <= MAX_LEAF && splitCost >= n) return -1;
+            if (n <= MAX_LEAF && splitCost >= n) {
+                clearBins();
+                return -1;
+            }
 
             empty(lb, 0);
             empty(lc, 0);
             empty(rb, 0);
             empty(rc, 0);
-            for (int k = 0; k < BINS; k++) {
-                if (binCount[k] == 0) continue;
+            for (int j = 0; j < usedCount; j++) {
+                int k = used[j];
                 grow(k <= split ? lb : rb, 0, binBox, 6 * k);
                 grow(k <= split ? lc : rc, 0, binCentroids, 6 * k);
             }
+            clearBins();
             return partition(from, to, ax, lo, scale, split);
+        }
+
+        /** Empties the bins {@link #sweep} filled, for the next one. */
+        void clearBins() {
+            for (int j = 0; j < usedCount; j++) {
+                int k = used[j];
+                binCount[k] = 0;
+                empty(binBox, 6 * k);
+                empty(binCentroids, 6 * k);
+            }
+            usedCount = 0;
         }
 
         /**
          * Bins every {@code stride}-th box of order[from, to) and returns the bin after which
          * the split is cheapest by SAH (its cost in {@link #bestCost}), or −1 if none splits.
+         *
+         * <p>Only the bins that hold a box are swept: a split after an empty bin has the same
+         * two children, so the same cost, as the split after the last bin before it that
+         * holds one, and the first of equal costs wins; so the split and its cost are exactly
+         * those of a sweep over all the bins.
          */
         int sweep(int from, int to, int ax, float lo, double scale, int stride) {
-            Arrays.fill(binCount, 0);
-            for (int k = 0; k < BINS; k++) {
-                empty(binBox, 6 * k);
-                empty(binCentroids, 6 * k);
-            }
+            if (usedCount > 0) clearBins();
             binAll(from, to, stride, ax, lo, scale);
-            int n = 0;
-            for (int k = 0; k < BINS; k++) n += binCount[k];
+            int m = 0, n = 0;
+            for (int k = 0; k < BINS; k++) {
+                if (binCount[k] == 0) continue;
+                used[m++] = k;
+                n += binCount[k];
+            }
+            usedCount = m;
             // sweep from the right, then from the left, for the cheapest split
             final float[] acc = sweepBox;
             empty(acc, 0);
             int accCount = 0;
-            for (int k = BINS - 1; k > 0; k--) {
+            for (int j = m - 1; j > 0; j--) {
+                int k = used[j];
                 grow(acc, 0, binBox, 6 * k);
                 accCount += binCount[k];
-                System.arraycopy(acc, 0, rightBox, 6 * k, 6);
-                rightCount[k] = accCount;
+                System.arraycopy(acc, 0, rightBox, 6 * j, 6);
+                rightCount[j] = accCount;
             }
             empty(acc, 0);
             accCount = 0;
             double best = Double.POSITIVE_INFINITY;
             int split = -1;
-            for (int k = 0; k < BINS - 1; k++) {
+            for (int j = 0; j < m - 1; j++) {
+                int k = used[j];
                 grow(acc, 0, binBox, 6 * k);
                 accCount += binCount[k];
-                if (accCount == 0 || accCount == n) continue;
-                double cost = area(acc, 0) * accCount + area(rightBox, 6 * (k + 1)) * rightCount[k + 1];
+                double cost = area(acc, 0) * accCount + area(rightBox, 6 * (j + 1)) * rightCount[j + 1];
                 if (cost < best) {
                     best = cost;
                     split = k;
@@ -397,7 +544,17 @@ public final class BvhTree {
     /** Stores [lo, hi] as floats that contain it. */
     static void putBounds(float[] out, int at, double lo, double hi) {
         float l = (float) lo, h = (float) hi;
-        out[at] = l > lo ? Math.nextDown(l) : l;
-        out[at + 3] = h < hi ? Math.nextUp(h) : h;
+        out[at] = l > lo ? down(l) : l;
+        out[at + 3] = h < hi ? up(h) : h;
+    }
+
+    /** {@link Math#nextDown(float)} for an f that is neither NaN nor −∞ (f > some double), without its special cases' calls. */
+    private static float down(float f) {
+        return f == 0 ? -Float.MIN_VALUE : Float.intBitsToFloat(Float.floatToRawIntBits(f) + (f > 0 ? -1 : 1));
+    }
+
+    /** {@link Math#nextUp(float)} for an f that is neither NaN nor +∞ (f < some double). */
+    private static float up(float f) {
+        return f == 0 ? Float.MIN_VALUE : Float.intBitsToFloat(Float.floatToRawIntBits(f) + (f > 0 ? 1 : -1));
     }
 }

@@ -385,6 +385,11 @@ public final class SceneGeometry {
 
         /** The BVH over t's triangles; the boxes it is built from are garbage on return. */
         private static BvhTree tree(Vertices v, Triangles t) {
+            return BvhTree.build(bounds(v, t), t.count());
+        }
+
+        /** The triangles' boxes, 6 floats each (min x y z, max x y z), rounded outwards. */
+        static float[] bounds(Vertices v, Triangles t) {
             int count = t.count();
             float[] bounds = new float[6 * count];
             for (int i = 0; i < count; i++) {
@@ -394,7 +399,7 @@ public final class SceneGeometry {
                     BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
                 }
             }
-            return BvhTree.build(bounds, count);
+            return bounds;
         }
 
         /** The index in {@link #source} of triangle i. */

@@ -23,7 +23,9 @@ public final class LineTokenizer {
     private boolean eof;
 
     private byte[] line = new byte[256];
-    private int lineLen;
+    /** The current line is line[lineFrom, lineFrom + lineLen): its own buffer (from 0) while streaming, or a loaded range. */
+    private int lineFrom, lineLen;
+    private byte[] own = line;
     private final int maxFields;
     private int[] starts, ends;
     private int fieldCount;
@@ -32,6 +34,9 @@ public final class LineTokenizer {
     private boolean overlong;
 
     LineTokenizer(InputStream in) { this(in, MAX_FIELDS); }
+
+    /** A tokenizer for lines given one at a time ({@link #load}), keeping up to {@code maxFields} fields. */
+    LineTokenizer(int maxFields) { this(InputStream.nullInputStream(), maxFields); }
 
     /** A tokenizer that keeps up to {@code maxFields} fields of a line (an OBJ face may have hundreds). */
     public LineTokenizer(InputStream in, int maxFields) {
@@ -43,6 +48,8 @@ public final class LineTokenizer {
 
     /** Reads the next line; false at the end of the input. */
     public boolean next() throws IOException {
+        line = own;
+        lineFrom = 0;
         lineLen = 0;
         overlong = false;
         boolean sawBytes = false;
@@ -75,28 +82,43 @@ public final class LineTokenizer {
         return true;
     }
 
+    /**
+     * Makes b[start, end) (a line without its LF) the current line, numbered {@code lineNumber},
+     * as {@link #next} would have read it: only its first {@link #MAX_LINE} bytes are kept
+     * (then {@link #overlong}), a CR before the end is dropped, and it is split into fields.
+     * The bytes are not copied: b must not change while the line is in use.
+     */
+    public void load(byte[] b, int start, int end, int lineNumber) {
+        overlong = end - start > MAX_LINE;
+        line = b;
+        lineFrom = start;
+        lineLen = overlong ? MAX_LINE : end - start;
+        this.lineNumber = lineNumber;
+        split();
+    }
+
     private void append(int from, int to) {
         int n = Math.min(to - from, MAX_LINE - lineLen);
         if (n < to - from) overlong = true;
         if (lineLen + n > line.length) {
             byte[] bigger = new byte[Math.max(line.length * 2, lineLen + n)];
             System.arraycopy(line, 0, bigger, 0, lineLen);
-            line = bigger;
+            line = own = bigger;
         }
         System.arraycopy(chunk, from, line, lineLen, n);
         lineLen += n;
     }
 
     private void split() {
-        if (lineLen > 0 && line[lineLen - 1] == '\r') lineLen--;
+        if (lineLen > 0 && line[lineFrom + lineLen - 1] == '\r') lineLen--;
         fieldCount = 0;
         extraFields = 0;
-        int i = 0;
+        int i = lineFrom, end = lineFrom + lineLen;
         while (true) {
-            while (i < lineLen && (line[i] == ' ' || line[i] == '\t')) i++;
-            if (i >= lineLen) break;
+            while (i < end && (line[i] == ' ' || line[i] == '\t')) i++;
+            if (i >= end) break;
             int s = i;
-            while (i < lineLen && line[i] != ' ' && line[i] != '\t') i++;
+            while (i < end && line[i] != ' ' && line[i] != '\t') i++;
             if (fieldCount == starts.length && fieldCount < maxFields) {
                 starts = java.util.Arrays.copyOf(starts, Math.min(maxFields, 2 * fieldCount));
                 ends = java.util.Arrays.copyOf(ends, starts.length);
@@ -158,75 +180,13 @@ public final class LineTokenizer {
 
     /**
      * Field f as a finite decimal number (optional sign, digits with an optional fraction,
-     * optional exponent), or NaN when it is not one. Hexadecimal, {@code NaN}, {@code Infinity},
-     * type suffixes and values that overflow are refused.
+     * optional exponent), or NaN when it is not one: {@link Decimal#parse}.
      */
-    public double number(int f) {
-        int i = starts[f], end = ends[f];
-        if (i == end) return Double.NaN;
-        boolean negative = false;
-        if (line[i] == '+' || line[i] == '-') {
-            negative = line[i] == '-';
-            i++;
-        }
-        long mantissa = 0;
-        int digits = 0, significant = 0, fraction = 0;
-        boolean seenDot = false, simple = true;
-        for (; i < end; i++) {
-            byte b = line[i];
-            if (b >= '0' && b <= '9') {
-                digits++;
-                if (seenDot) fraction++;
-                if (mantissa != 0 || b != '0') significant++;
-                if (significant <= 15) mantissa = mantissa * 10 + (b - '0');
-                else simple = false;
-            } else if (b == '.' && !seenDot) {
-                seenDot = true;
-            } else {
-                break;
-            }
-        }
-        if (digits == 0) return Double.NaN;
-        if (i < end) {
-            // only an exponent may follow
-            if (line[i] != 'e' && line[i] != 'E') return Double.NaN;
-            i++;
-            if (i < end && (line[i] == '+' || line[i] == '-')) i++;
-            int expDigits = 0;
-            for (; i < end; i++, expDigits++) if (line[i] < '0' || line[i] > '9') return Double.NaN;
-            if (expDigits == 0) return Double.NaN;
-            simple = false;
-        }
-        if (simple && fraction <= 22) {
-            // Clinger's fast path: both operands exact, so IEEE division rounds correctly.
-            double v = mantissa / POWERS_OF_TEN[fraction];
-            return negative ? -v : v;
-        }
-        double v = Double.parseDouble(field(f));
-        return Double.isFinite(v) ? v : Double.NaN;
-    }
-
-    private static final double[] POWERS_OF_TEN = new double[23];
-
-    static {
-        double p = 1;
-        for (int k = 0; k < POWERS_OF_TEN.length; k++, p *= 10) POWERS_OF_TEN[k] = p;
-    }
+    public double number(int f) { return Decimal.parse(line, starts[f], ends[f]); }
 
     /**
      * Field f as a non-negative integer (optional '+', digits), or −1 when it is not one.
      * Values beyond {@link Long#MAX_VALUE} saturate there.
      */
-    public long nonNegativeInteger(int f) {
-        int i = starts[f], end = ends[f];
-        if (i < end && line[i] == '+') i++;
-        if (i == end) return -1;
-        long v = 0;
-        for (; i < end; i++) {
-            byte b = line[i];
-            if (b < '0' || b > '9') return -1;
-            v = v > (Long.MAX_VALUE - 9) / 10 ? Long.MAX_VALUE : v * 10 + (b - '0');
-        }
-        return v;
-    }
+    public long nonNegativeInteger(int f) { return Decimal.nonNegativeInteger(line, starts[f], ends[f]); }
 }

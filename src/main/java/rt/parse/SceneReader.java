@@ -62,12 +62,21 @@ public final class SceneReader {
 
     /** Reads a whole input stream; its lines are named {@code rts:LINE}. I/O failures are the only exceptions. */
     public static ReadResult read(InputStream input) throws IOException {
-        return new SceneReader().run(input);
+        return read(input, ChunkReader.DEFAULT_CHUNK, Runtime.getRuntime().availableProcessors(), ChunkReader.NO_PROGRESS);
     }
 
     /** Reads named sources (files) as one input; the result places every line in its own file. */
-    public static ReadResult read(SourceInput input) throws IOException {
-        ReadResult r = new SceneReader().run(input);
+    public static ReadResult read(SourceInput input) throws IOException { return read(input, null); }
+
+    /**
+     * {@link #read(SourceInput)}, telling {@code progress} (when not null) how many bytes have
+     * been read so far, from time to time, on the calling thread.
+     */
+    public static ReadResult read(SourceInput input, java.util.function.LongConsumer progress) throws IOException {
+        ChunkReader.Progress p = progress == null ? ChunkReader.NO_PROGRESS : new ChunkReader.Progress() {
+            @Override public void read(long bytes) { progress.accept(bytes); }
+        };
+        ReadResult r = read(input, ChunkReader.DEFAULT_CHUNK, Runtime.getRuntime().availableProcessors(), p);
         return new ReadResult(r.scene(), r.diagnostics(), r.lines(), input.map());
     }
 
@@ -80,17 +89,36 @@ public final class SceneReader {
         }
     }
 
-    private ReadResult run(InputStream input) throws IOException {
-        in = new LineTokenizer(input);
-        while (in.next()) {
-            if (in.fieldCount() == 0 || in.isComment()) continue;
-            if (in.overlong()) {
-                diagnostics.warning(in.lineNumber(), "line longer than " + (LineTokenizer.MAX_LINE >> 20) + " MiB; line ignored");
-                continue;
-            }
-            readLine();
-        }
-        int lastLine = in.lineNumber();
+    /**
+     * Reads the input in chunks of about {@code chunkSize} bytes parsed on {@code threads}
+     * threads (tests choose small chunks, to put a chunk boundary everywhere).
+     */
+    static ReadResult read(InputStream input, int chunkSize, int threads, ChunkReader.Progress progress) throws IOException {
+        SceneReader r = new SceneReader();
+        r.in = new LineTokenizer(MAX_FIELDS);
+        ChunkReader chunks = new ChunkReader(input, chunkSize, threads, progress);
+        chunks.run(new ChunkReader.Sink() {
+            @Override public void take(ChunkParser chunk, int firstLine) { r.merge(chunk, firstLine); }
+        });
+        return r.finish(r.lines);
+    }
+
+    /**
+     * Reads the input line by line on the calling thread: the reader as it was before the
+     * chunked one, kept as the reference that tests hold the chunked reader to.
+     */
+    static ReadResult readSequential(InputStream input) throws IOException {
+        SceneReader r = new SceneReader();
+        r.in = new LineTokenizer(input);
+        while (r.in.next()) r.lineRead();
+        return r.finish(r.in.lineNumber());
+    }
+
+    private static final int MAX_FIELDS = 64;
+    /** Lines taken so far by {@link #merge}. */
+    private int lines;
+
+    private ReadResult finish(int lastLine) {
         if (open != null) {
             diagnostics.error(open.line, "model '" + open.name + "' is not closed by 'eo' before the end of the input;"
                     + " it is closed there, visible");
@@ -99,6 +127,74 @@ public final class SceneReader {
         Scene scene = new SceneResolver(diagnostics, new Vertices(vertexData, vertexCount), triangleMaterials,
                 topLevel, allModels, models, lights, cameras, settings).resolve();
         return new ReadResult(scene, diagnostics.sorted(), lastLine);
+    }
+
+    /** The line the tokenizer holds, at its place in the input. */
+    private void lineRead() {
+        if (in.fieldCount() == 0 || in.isComment()) return;
+        if (in.overlong()) {
+            diagnostics.warning(in.lineNumber(), "line longer than " + (LineTokenizer.MAX_LINE >> 20) + " MiB; line ignored");
+            return;
+        }
+        readLine();
+    }
+
+    /**
+     * Takes one parsed chunk, whose lines start at line {@code firstLine} of the input: its
+     * vertices and triangles in their order among its other lines, which are read here as
+     * the line-by-line reader reads them. Chunks come in input order, so the state that
+     * vertices and triangles depend on (the vertex count, the {@code rv} shift, the open
+     * model, the CMT and the material) is the state at their lines.
+     */
+    private void merge(ChunkParser c, int firstLine) {
+        int base = firstLine - 1, v = 0, t = 0, o = 0;
+        for (int k = 0; k < c.eventCount; k++) {
+            int e = c.events[k], n = e >>> 2;
+            switch (e & 3) {
+                case ChunkParser.VERTICES -> {
+                    vertexData.addAll(c.vertices, 6 * v, 6 * n);
+                    vertexCount += n;
+                    v += n;
+                }
+                case ChunkParser.TRIANGLES -> {
+                    triangles(c, t, n, base);
+                    t += n;
+                }
+                default -> {
+                    in.load(c.otherBytes, c.otherStart[o], c.otherEnd[o], base + c.otherLine[o]);
+                    o++;
+                    lineRead();
+                }
+            }
+        }
+        lines += c.lines;
+    }
+
+    /**
+     * Triangles from..from+n−1 of chunk c, plain {@code ts} lines (three indices below 2³¹),
+     * read as {@link #triangle} reads them: each index shifted by the current {@code rv}.
+     */
+    private void triangles(ChunkParser c, int from, int n, int base) {
+        TriangleLines into = null;
+        int[] corners = c.corners, lineOf = c.triangleLines;
+        long shift = indexShift;
+        for (int i = from; i < from + n; i++) {
+            int line = base + lineOf[i];
+            long a = corners[3 * i] + shift, b = corners[3 * i + 1] + shift, d = corners[3 * i + 2] + shift;
+            if (a < 0 || b < 0 || d < 0) {
+                int f = a < 0 ? 1 : b < 0 ? 2 : 3;
+                belowZero(line, "ts", corners[3 * i + f - 1], f == 1 ? a : f == 2 ? b : d);
+                continue;
+            }
+            if (into == null) {
+                if (materialIndex < 0) {
+                    materialIndex = triangleMaterials.size();
+                    triangleMaterials.add(material);
+                }
+                into = (open != null ? open : topLevel).triangles(cmt);
+            }
+            into.add(clampIndex(a), clampIndex(b), clampIndex(d), materialIndex, line);
+        }
     }
 
     private void readLine() {
@@ -191,11 +287,14 @@ public final class SceneReader {
         long stored = written + indexShift;
         if (indexShift > 0 && stored < written) stored = Long.MAX_VALUE; // overflow: certainly out of range
         if (stored < 0) {
-            diagnostics.error(line, type + ": vertex index " + written + " is " + stored
-                    + " after the rv rebase, below 0; line ignored");
+            belowZero(line, type, written, stored);
             return -1;
         }
         return stored;
+    }
+
+    private void belowZero(int line, String type, long written, long stored) {
+        diagnostics.error(line, type + ": vertex index " + written + " is " + stored + " after the rv rebase, below 0; line ignored");
     }
 
     private double clampUnit(int line, String type, String what, double v) {

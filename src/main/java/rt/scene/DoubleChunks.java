@@ -29,6 +29,20 @@ public final class DoubleChunks {
         size++;
     }
 
+    /** Adds src[from, from + n) in order: {@link #add} for each, a chunk's stretch at a time. */
+    public void addAll(double[] src, int from, int n) {
+        while (n > 0) {
+            int c = Chunks.chunk(size);
+            if (c == chunks.length) chunks = Arrays.copyOf(chunks, 2 * c);
+            if (chunks[c] == null) chunks[c] = new double[Chunks.length(c)];
+            int at = Chunks.offset(size), k = Math.min(n, Chunks.length(c) - at);
+            System.arraycopy(src, from, chunks[c], at, k);
+            size += k;
+            from += k;
+            n -= k;
+        }
+    }
+
     /** Drops the values from index n on. */
     public void truncate(int n) {
         if (n < 0 || n > size) throw new IndexOutOfBoundsException(n);

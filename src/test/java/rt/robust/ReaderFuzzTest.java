@@ -27,8 +27,10 @@ import rt.render.Renderer;
  * Fuzzes the reader (RTS-SPEC §1: "one bad line never stops the rest of the scene from
  * rendering") with generated, mutated and raw inputs ({@link SceneFuzz}). For every input:
  * no exception escapes {@link SceneReader#read}, a scene is produced, every diagnostic names
- * a line of the input, the line count is right, and the scene renders at 8×8 in both modes
- * with every colour finite.
+ * a line of the input, the line count is right, the scene renders at 8×8 in both modes
+ * with every colour finite, and the chunked reader (at a chunk size that varies from case to
+ * case, so that boundaries fall everywhere) reads the same scene model with the same messages
+ * as the line-by-line reader.
  *
  * <p>Cases: 7 800 in a normal run; the long profile adds 100 000:
  * {@code mvn -B test -Dtest=ReaderFuzzTest -Drt.fuzz.long=true}.
@@ -84,6 +86,11 @@ class ReaderFuzzTest {
         ReadResult r = SceneReader.read(new ByteArrayInputStream(input));
         int lines = lineCount(input);
         assertThat(r.scene()).isNotNull();
+        String sequential = rt.parse.SceneDump.of(rt.parse.ReaderAccess.sequential(input));
+        assertThat(rt.parse.SceneDump.of(r)).as("default chunks").isEqualTo(sequential);
+        int chunk = 1 + Math.floorMod(java.util.Arrays.hashCode(input), 257);
+        assertThat(rt.parse.SceneDump.of(rt.parse.ReaderAccess.chunked(input, chunk, 2))).as("chunks of %d bytes", chunk)
+                .isEqualTo(sequential);
         assertThat(r.lines()).isEqualTo(lines);
         for (Diagnostic d : r.diagnostics()) {
             assertThat(d.line()).as("line of %s", d).isBetween(1, lines);
