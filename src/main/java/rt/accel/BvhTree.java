@@ -100,7 +100,7 @@ public final class BvhTree {
             growCentroid(rootCentroids, 0, bounds, 6 * p);
         }
         if (n == 0) return new BvhTree(new int[0], 0, order, rootBox, 0);
-        Task root = new Task(bounds, order, 0, n, 0, rootBox, rootCentroids, n >= PARALLEL_BUILD);
+        Task root = new Task(bounds, order, new byte[n], 0, n, 0, rootBox, rootCentroids, n >= PARALLEL_BUILD);
         if (n < PARALLEL_BUILD) {
             root.compute();
         } else {
@@ -143,7 +143,11 @@ public final class BvhTree {
         int[] kidAt = new int[0];
         int kidCount;
 
-        Task(float[] bounds, int[] order, int from, int to, int depth, float[] nb, float[] cb, boolean fork) {
+        /** Per box, its bin in the last full binning of the range that holds it (tasks own disjoint ranges). */
+        final byte[] bins;
+
+        Task(float[] bounds, int[] order, byte[] bins, int from, int to, int depth, float[] nb, float[] cb, boolean fork) {
+            this.bins = bins;
             this.bounds = bounds;
             this.order = order;
             this.from = from;
@@ -251,8 +255,8 @@ public final class BvhTree {
             this.order = task.order;
             int n = task.to - task.from;
             // grows if needed: with leaves of up to 4 (3.4 on average) a tree has 0.29–0.32 n interior nodes;
-            // a task that hands its big subtrees on keeps few of its own
-            int own = task.fork ? Math.min(n, 4 * FORK_AT) : n;
+            // a task that hands its subtrees of more than FORK_AT on keeps at most about one such of its own
+            int own = task.fork && n > 2 * FORK_AT ? FORK_AT : n;
             nodes = new int[NODE * (int) Math.min(Integer.MAX_VALUE / NODE, 16 + 8L * own / 25)];
             for (int k = 0; k < BINS; k++) {
                 empty(binBox, 6 * k);
@@ -298,7 +302,7 @@ public final class BvhTree {
         void fill(int parent, int slot, int from, int to, int depth, float[] nb, float[] cb) {
             if (task.fork && to - from > FORK_AT && depth < MAX_DEPTH) {
                 // its own task: the box is known now, the reference once the task has decided
-                Task t = new Task(bounds, order, from, to, depth, nb.clone(), cb.clone(), true);
+                Task t = new Task(bounds, order, task.bins, from, to, depth, nb.clone(), cb.clone(), true);
                 t.parent = parent;
                 t.slot = slot;
                 t.parentCount = count;
@@ -372,7 +376,7 @@ public final class BvhTree {
                 grow(k <= split ? lc : rc, 0, binCentroids, 6 * k);
             }
             clearBins();
-            return partition(from, to, ax, lo, scale, split);
+            return partition(from, to, split);
         }
 
         /** Empties the bins {@link #sweep} filled, for the next one. */
@@ -439,6 +443,18 @@ public final class BvhTree {
 
         void binAll(int from, int to, int stride, int ax, float lo, double scale) {
             final float[] bd = bounds;
+            if (stride == 1) { // every box: keep its bin for the partition that follows
+                final byte[] bins = task.bins;
+                for (int i = from; i < to; i++) {
+                    int p = 6 * i;
+                    int k = bin(bd[p + ax] + bd[p + 3 + ax], lo, scale);
+                    bins[i] = (byte) k;
+                    binCount[k]++;
+                    grow(binBox, 6 * k, bd, p);
+                    growCentroid(binCentroids, 6 * k, bd, p);
+                }
+                return;
+            }
             for (int i = from; i < to; i += stride) {
                 int p = 6 * i;
                 int k = bin(bd[p + ax] + bd[p + 3 + ax], lo, scale);
@@ -448,14 +464,20 @@ public final class BvhTree {
             }
         }
 
-        /** Moves the boxes of bins 0..split (with their ids) to the front; returns where the rest start. */
-        int partition(int from, int to, int ax, float lo, double scale, int split) {
-            final float[] bd = bounds;
+        /**
+         * Moves the boxes of bins 0..split (with their ids) to the front; returns where the rest
+         * start. Their bins are those {@link #binAll} kept, moved along with them.
+         */
+        int partition(int from, int to, int split) {
+            final byte[] bins = task.bins;
             int mid = from, end = to - 1;
             while (mid <= end) {
-                if (bin(bd[6 * mid + ax] + bd[6 * mid + 3 + ax], lo, scale) <= split) {
+                if (bins[mid] <= split) {
                     mid++;
                 } else {
+                    byte t = bins[mid];
+                    bins[mid] = bins[end];
+                    bins[end] = t;
                     swap(mid, end--);
                 }
             }
@@ -520,19 +542,24 @@ public final class BvhTree {
         b[o + 3] = b[o + 4] = b[o + 5] = Float.NEGATIVE_INFINITY;
     }
 
+    // Grown by "x < b ? x : b" rather than Math.min (which differs on the sign of a zero), and
+    // stored unconditionally, so the JIT can use conditional moves instead of branches that
+    // random boxes make unpredictable.
+
     static void grow(float[] b, int o, float[] src, int s) {
         for (int k = 0; k < 3; k++) {
-            if (src[s + k] < b[o + k]) b[o + k] = src[s + k];
-            if (src[s + 3 + k] > b[o + 3 + k]) b[o + 3 + k] = src[s + 3 + k];
+            float lo = src[s + k], hi = src[s + 3 + k], bl = b[o + k], bh = b[o + 3 + k];
+            b[o + k] = lo < bl ? lo : bl;
+            b[o + 3 + k] = hi > bh ? hi : bh;
         }
     }
 
     /** Grows centroid bounds b by the centroid of box src, kept as lo + hi (twice the centroid). */
     static void growCentroid(float[] b, int o, float[] src, int s) {
         for (int k = 0; k < 3; k++) {
-            float c = src[s + k] + src[s + 3 + k];
-            if (c < b[o + k]) b[o + k] = c;
-            if (c > b[o + 3 + k]) b[o + 3 + k] = c;
+            float c = src[s + k] + src[s + 3 + k], bl = b[o + k], bh = b[o + 3 + k];
+            b[o + k] = c < bl ? c : bl;
+            b[o + 3 + k] = c > bh ? c : bh;
         }
     }
 

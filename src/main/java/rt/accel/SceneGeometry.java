@@ -388,18 +388,46 @@ public final class SceneGeometry {
             return BvhTree.build(bounds(v, t), t.count());
         }
 
-        /** The triangles' boxes, 6 floats each (min x y z, max x y z), rounded outwards. */
+        /** The triangles' boxes, 6 floats each (min x y z, max x y z), rounded outwards; on all cores for a big mesh. */
         static float[] bounds(Vertices v, Triangles t) {
-            int count = t.count();
-            float[] bounds = new float[6 * count];
-            for (int i = 0; i < count; i++) {
-                int a = t.corner(i, 0), b = t.corner(i, 1), c = t.corner(i, 2);
-                for (int k = 0; k < 3; k++) {
-                    double x = v.component(a, k), y = v.component(b, k), z = v.component(c, k);
-                    BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
+            float[] bounds = new float[6 * t.count()];
+            BoundsTask all = new BoundsTask(v, t, bounds, 0, t.count());
+            if (t.count() < BoundsTask.GRAIN) all.compute();
+            else java.util.concurrent.ForkJoinPool.commonPool().invoke(all);
+            return bounds;
+        }
+
+        /** The boxes of triangles from..to−1, halved into tasks down to {@link #GRAIN}. */
+        private static final class BoundsTask extends java.util.concurrent.RecursiveAction {
+            static final int GRAIN = 1 << 15;
+            final Vertices v;
+            final Triangles t;
+            final float[] bounds;
+            final int from, to;
+
+            BoundsTask(Vertices v, Triangles t, float[] bounds, int from, int to) {
+                this.v = v;
+                this.t = t;
+                this.bounds = bounds;
+                this.from = from;
+                this.to = to;
+            }
+
+            @Override
+            protected void compute() {
+                if (to - from > GRAIN) {
+                    int mid = (from + to) >>> 1;
+                    invokeAll(new BoundsTask(v, t, bounds, from, mid), new BoundsTask(v, t, bounds, mid, to));
+                    return;
+                }
+                for (int i = from; i < to; i++) {
+                    int a = t.corner(i, 0), b = t.corner(i, 1), c = t.corner(i, 2);
+                    for (int k = 0; k < 3; k++) {
+                        double x = v.component(a, k), y = v.component(b, k), z = v.component(c, k);
+                        BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
+                    }
                 }
             }
-            return bounds;
         }
 
         /** The index in {@link #source} of triangle i. */

@@ -90,10 +90,38 @@ final class ChunkParser {
         int o = 6 * vertexCount;
         for (int k = 0; k < 6; k++) {
             while (q < end && separator(b[q])) q++;
+            if (q == end) return false;
+            // the common form, decimal digits with an optional fraction, read in the same pass
+            // that finds the field's end; any other field goes to Decimal.parse whole
             int s = q;
-            while (q < end && !separator(b[q])) q++;
-            if (s == q) return false;
-            double x = Decimal.parse(b, s, q);
+            boolean negative = b[q] == '-';
+            if (negative || b[q] == '+') q++;
+            long mantissa = 0;
+            int digits = 0, significant = 0, fraction = 0;
+            boolean seenDot = false;
+            for (; q < end; q++) {
+                int d = b[q] - '0';
+                if (d >= 0 && d <= 9) {
+                    digits++;
+                    if (seenDot) fraction++;
+                    if (mantissa != 0 || d != 0) significant++;
+                    if (significant <= 15) mantissa = mantissa * 10 + d;
+                } else if (d == '.' - '0' && !seenDot) {
+                    seenDot = true;
+                } else {
+                    break;
+                }
+            }
+            double x;
+            if (q < end && !separator(b[q])) { // an exponent, or not a number
+                while (q < end && !separator(b[q])) q++;
+                x = Decimal.parse(b, s, q);
+            } else if (digits > 0 && significant <= 15 && fraction <= 22) {
+                x = mantissa / Decimal.POWERS_OF_TEN[fraction]; // Decimal.parse's fast path, the same operands
+                if (negative) x = -x;
+            } else {
+                x = Decimal.parse(b, s, q);
+            }
             if (x != x) return false;
             v[o + k] = x;
         }
@@ -113,11 +141,16 @@ final class ChunkParser {
         int o = 3 * triangleCount;
         for (int k = 0; k < 3; k++) {
             while (q < end && separator(b[q])) q++;
+            if (q < end && b[q] == '+') q++;
             int s = q;
-            while (q < end && !separator(b[q])) q++;
-            if (s == q || q - s > 11) return false; // at most '+' and ten digits
-            long i = Decimal.nonNegativeInteger(b, s, q);
-            if (i < 0 || i > Integer.MAX_VALUE) return false;
+            long i = 0;
+            for (; q < end; q++) {
+                int d = b[q] - '0';
+                if (d < 0 || d > 9) break;
+                i = i * 10 + d;
+                if (q - s >= 10) return false; // more than ten digits: the line reader decides
+            }
+            if (q == s || (q < end && !separator(b[q])) || i > Integer.MAX_VALUE) return false;
             corners[o + k] = (int) i;
         }
         while (q < end && separator(b[q])) q++;

@@ -22,7 +22,7 @@ import ch.randelshofer.fastdoubleparser.JavaDoubleParser;
 public final class Decimal {
     private Decimal() {}
 
-    private static final double[] POWERS_OF_TEN = new double[23];
+    static final double[] POWERS_OF_TEN = new double[23];
 
     static {
         double p = 1;

@@ -178,6 +178,22 @@ public final class SceneReader {
         TriangleLines into = null;
         int[] corners = c.corners, lineOf = c.triangleLines;
         long shift = indexShift;
+        if (n > 1) {
+            // the common case: no index shifts below 0 or beyond an int, so all of them are kept as they are
+            int lo = Integer.MAX_VALUE, hi = 0;
+            for (int i = 3 * from; i < 3 * (from + n); i++) {
+                lo = Math.min(lo, corners[i]);
+                hi = Math.max(hi, corners[i]);
+            }
+            if (lo + shift >= 0 && hi + shift <= Integer.MAX_VALUE) {
+                if (materialIndex < 0) {
+                    materialIndex = triangleMaterials.size();
+                    triangleMaterials.add(material);
+                }
+                (open != null ? open : topLevel).triangles(cmt).addAll(corners, lineOf, from, n, (int) shift, materialIndex, base);
+                return;
+            }
+        }
         for (int i = from; i < from + n; i++) {
             int line = base + lineOf[i];
             long a = corners[3 * i] + shift, b = corners[3 * i + 1] + shift, d = corners[3 * i + 2] + shift;
@@ -589,6 +605,15 @@ public final class SceneReader {
         final IntRuns materials = new IntRuns(0), lines = new IntRuns(1);
 
         TriangleLines(Affine transform) { this.transform = transform; }
+
+        /** Triangles from..from+n−1 of a parsed chunk, indices plus {@code shift}, lines plus {@code lineBase}. */
+        void addAll(int[] corners, int[] lineOf, int from, int n, int shift, int material, int lineBase) {
+            this.corners.addShifted(corners, 3 * from, 3 * n, shift);
+            for (int i = from; i < from + n; i++) {
+                materials.add(material);
+                lines.add(lineBase + lineOf[i]);
+            }
+        }
 
         void add(int a, int b, int c, int material, int line) {
             corners.add(a);

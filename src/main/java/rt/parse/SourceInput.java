@@ -86,7 +86,8 @@ public final class SourceInput extends InputStream {
             int n = parts.get(current).read(b, off, len);
             if (n > 0) {
                 if (!startedCurrent) record();
-                for (int i = off; i < off + n; i++) if (b[i] == '\n') newlines++;
+                // line ends place the parts that follow: the last part's need no counting
+                if (current < parts.size() - 1) for (int i = off; i < off + n; i++) if (b[i] == '\n') newlines++;
                 lastByte = b[off + n - 1];
                 return n;
             }

@@ -29,6 +29,21 @@ public final class IntChunks {
         size++;
     }
 
+    /** Adds src[from, from + n), each plus {@code shift} (the caller keeps the sums within int), a chunk's stretch at a time. */
+    public void addShifted(int[] src, int from, int n, int shift) {
+        while (n > 0) {
+            int c = Chunks.chunk(size);
+            if (c == chunks.length) chunks = Arrays.copyOf(chunks, 2 * c);
+            if (chunks[c] == null) chunks[c] = new int[Chunks.length(c)];
+            int at = Chunks.offset(size), k = Math.min(n, Chunks.length(c) - at);
+            int[] dst = chunks[c];
+            for (int i = 0; i < k; i++) dst[at + i] = src[from + i] + shift;
+            size += k;
+            from += k;
+            n -= k;
+        }
+    }
+
     /** Drops the values from index n on. */
     public void truncate(int n) {
         if (n < 0 || n > size) throw new IndexOutOfBoundsException(n);
