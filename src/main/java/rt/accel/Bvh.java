@@ -19,6 +19,21 @@ public final class Bvh {
     /** Trees for every level that has a primitive, whatever its size (tests, benchmarks). */
     public static Bvh build(SceneGeometry g) { return Intersector.accelerate(g, 1); }
 
+    /**
+     * The SAH cost ({@link BvhTree#sahCost}) of the mesh trees, each weighted by its share of
+     * the stored triangles (for one mesh: its tree's cost); NaN when no mesh has a tree.
+     */
+    public double meshSahCost() {
+        double sum = 0;
+        long triangles = 0;
+        for (BvhTree b : meshes) {
+            if (b == null) continue;
+            sum += b.sahCost() * b.primitives.length;
+            triangles += b.primitives.length;
+        }
+        return triangles == 0 ? Double.NaN : sum / triangles;
+    }
+
     /** Nodes in all the trees. */
     public int nodeCount() {
         int n = top == null ? 0 : top.nodeCount;

@@ -66,6 +66,35 @@ public final class BvhTree {
 
     public int nodeCount() { return nodeCount; }
 
+    /**
+     * The tree's cost by the surface area heuristic, in the build's own units (a traversal
+     * step 1, a primitive test 1): Σ over interior nodes of A(node)/A(root) plus Σ over leaves
+     * of A(leaf)/A(root)·(its primitives), A the box's surface area (MacDonald and Booth 1990).
+     * A tree that is one leaf costs its primitive count; an empty one 0.
+     */
+    public double sahCost() {
+        if (primitives.length == 0) return 0;
+        if (rootCount > 0) return rootCount;
+        double root = area(rootBox, 0);
+        if (!(root > 0)) return Double.NaN;
+        double sum = 1; // the root
+        float[] box = new float[6];
+        int interior = nodes.length / NODE;
+        for (int n = 0; n < interior; n++) {
+            for (int i = 0; i < 2; i++) {
+                for (int k = 0; k < 6; k++) box[k] = childBound(n, i, k);
+                int count = childCount(n, i);
+                sum += area(box, 0) / root * (count > 0 ? count : 1);
+            }
+        }
+        return sum;
+    }
+
+    /** Boxes placed in the leaves of big trees so far, by all builds of this process: a load's progress. */
+    public static long boxesBuilt() { return BUILT.get(); }
+
+    private static final java.util.concurrent.atomic.AtomicLong BUILT = new java.util.concurrent.atomic.AtomicLong();
+
     // The children of interior node n, i = 0 (left) or 1 (right), for tests and tools; the
     // traversal reads the ints itself.
 
@@ -103,6 +132,7 @@ public final class BvhTree {
         Task root = new Task(bounds, order, new byte[n], 0, n, 0, rootBox, rootCentroids, n >= PARALLEL_BUILD);
         if (n < PARALLEL_BUILD) {
             root.compute();
+            BUILT.addAndGet(n);
         } else {
             java.util.concurrent.ForkJoinPool pool = new java.util.concurrent.ForkJoinPool(
                     Runtime.getRuntime().availableProcessors());
@@ -164,6 +194,11 @@ public final class BvhTree {
             root = b.node(from, to, depth, nb, cb);
             nodes = b.nodes;
             count = b.count;
+            if (fork) {
+                long own = to - from;
+                for (int k = 0; k < kidCount; k++) own -= kids[k].to - kids[k].from;
+                BUILT.addAndGet(own);
+            }
             for (int k = 0; k < kidCount; k++) {
                 Task kid = kids[k];
                 kid.join();

@@ -220,16 +220,23 @@ public final class Main implements Callable<Integer> {
     int render(List<Path> scene, Path target, RenderOptions options, String prefix) throws IOException {
         long start = System.nanoTime();
         ReadResult read;
+        long inputBytes;
+        // a long load shows its progress on a terminal, as a long render does
+        LoadProgress load = window || explainPixels != null || !Terminal.isTerminal(2) ? null : new LoadProgress(err, size(scene));
         try (SourceInput in = input(scene)) {
-            read = SceneReader.read(in);
+            read = SceneReader.read(in, load);
+            inputBytes = in.bytesRead();
         } catch (NoSuchFileException e) {
+            if (load != null) load.finish();
             err.println("rt: cannot read " + e.getFile() + ": no such file");
             return ExitCode.IO;
         } catch (IOException e) {
+            if (load != null) load.finish();
             err.println(prefix + "cannot read the input: " + e.getMessage());
             return ExitCode.IO;
         }
         long readNanos = System.nanoTime() - start;
+        if (load != null) load.finish();
         for (Diagnostic d : read.diagnostics()) err.println(d.format(read.sources()));
         if (strict && !read.diagnostics().isEmpty()) {
             err.println(prefix + "--strict: " + read.diagnostics().size() + " problem(s) in the input; no image written");
@@ -246,12 +253,14 @@ public final class Main implements Callable<Integer> {
             return ExplainCommand.write(read, options, explainPixels, "json".equals(explainFormat), target, err);
         }
         CompilerChoice.forRender(options, read.scene());
+        if (load != null) load.building(read.scene());
         long compileStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         rt.scene.Camera camera = read.scene().camera();
         int lines = read.lines();
         read = null; // the renderer keeps what it needs: let the scene model go before the BVH build
         renderer.prepare();
+        if (load != null) load.finish();
         long renderStart = System.nanoTime();
         Image image;
         if (Terminal.isTerminal(2)) {
@@ -274,11 +283,13 @@ public final class Main implements Callable<Integer> {
         }
         if (stats) {
             RayStats r = renderer.lastStats();
-            err.printf("%s%d lines read in %.1f ms%n", prefix, lines, readNanos / 1e6);
+            err.printf("%s%d lines read in %.1f ms (%.1f MB, %.1f MB/s)%n", prefix, lines, readNanos / 1e6, inputBytes / 1e6,
+                    inputBytes / 1e6 / (readNanos / 1e9));
+            long buildNanos = renderer.bvhBuildNanos();
             err.printf("%s%d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
-                    + " (scene set-up %.1f ms)%n", prefix, renderer.primitiveCount(), renderer.storedTriangleCount(),
-                    renderer.meshInstanceCount(), renderer.bvhNodeCount(), renderer.bvhBuildNanos() / 1e6,
-                    (renderStart - compileStart) / 1e6);
+                    + " (%.2f M triangles/s, SAH cost %.2f; scene set-up %.1f ms)%n", prefix, renderer.primitiveCount(),
+                    renderer.storedTriangleCount(), renderer.meshInstanceCount(), renderer.bvhNodeCount(), buildNanos / 1e6,
+                    renderer.storedTriangleCount() / (buildNanos / 1e3), renderer.bvhSahCost(), (renderStart - compileStart) / 1e6);
             err.printf("%srays: %d primary, %d shadow, %d reflection%n", prefix, r.primary(), r.shadow(), r.reflection());
             err.printf("%srender %.1f ms with %d threads, %.2f M rays/s%n", prefix, renderNanos / 1e6, threads,
                     r.total() / (renderNanos / 1e3));
@@ -403,6 +414,20 @@ public final class Main implements Callable<Integer> {
             return SourceInput.of(windowInput.names(), windowInput.streams());
         }
         return scene.isEmpty() ? SourceInput.of(System.in) : SourceInput.open(scene);
+    }
+
+    /** The total size of the scene's files, or −1 for standard input (or a size that cannot be had). */
+    private static long size(List<Path> scene) {
+        if (scene.isEmpty()) return -1;
+        long n = 0;
+        for (Path p : scene) {
+            try {
+                n += Files.size(p);
+            } catch (IOException | RuntimeException e) {
+                return -1;
+            }
+        }
+        return n;
     }
 
     /** An image size in pixels. */

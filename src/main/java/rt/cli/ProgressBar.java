@@ -14,12 +14,17 @@ final class ProgressBar implements IntConsumer {
 
     private final PrintStream err;
     private final int total;
+    private final String label;
     private final long start = System.nanoTime();
     private int shown = -1;
 
-    ProgressBar(PrintStream err, int total) {
+    ProgressBar(PrintStream err, int total) { this(err, total, "rendering"); }
+
+    /** A bar that says {@code label} (what is in progress) before it. */
+    ProgressBar(PrintStream err, int total, String label) {
         this.err = err;
         this.total = total;
+        this.label = label;
     }
 
     @Override
@@ -28,19 +33,21 @@ final class ProgressBar implements IntConsumer {
         int percent = (int) (100L * done / total);
         if (percent == shown) return;
         shown = percent;
-        err.print(line(percent));
+        err.print(line(label, percent));
         err.flush();
     }
 
     /** Clears the bar, if one was drawn. */
     synchronized void finish() {
         if (shown < 0) return;
-        err.print("\r" + " ".repeat(WIDTH + 20) + "\r");
+        err.print("\r" + " ".repeat(WIDTH + 20 + label.length()) + "\r");
         err.flush();
     }
 
-    static String line(int percent) {
+    static String line(int percent) { return line("rendering", percent); }
+
+    static String line(String label, int percent) {
         int filled = percent * WIDTH / 100;
-        return "\rrt: rendering [" + "#".repeat(filled) + " ".repeat(WIDTH - filled) + "] " + percent + "%";
+        return "\rrt: " + label + " [" + "#".repeat(filled) + " ".repeat(WIDTH - filled) + "] " + percent + "%";
     }
 }

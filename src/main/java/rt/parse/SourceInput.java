@@ -25,6 +25,7 @@ public final class SourceInput extends InputStream {
     private boolean startedCurrent; // a byte of the current part has been delivered
     private int lastByte = '\n';
     private int newlines;           // line ends delivered so far
+    private long bytes;             // bytes delivered so far
 
     private SourceInput(List<String> names, List<InputStream> parts) {
         this.names = names;
@@ -72,6 +73,9 @@ public final class SourceInput extends InputStream {
         return new SourceMap(Arrays.copyOf(recordedNames, recorded), Arrays.copyOf(firstLines, recorded), recorded);
     }
 
+    /** Bytes delivered so far (the line ends put between parts included). */
+    public long bytesRead() { return bytes; }
+
     @Override
     public int read() throws IOException {
         byte[] one = new byte[1];
@@ -89,6 +93,7 @@ public final class SourceInput extends InputStream {
                 // line ends place the parts that follow: the last part's need no counting
                 if (current < parts.size() - 1) for (int i = off; i < off + n; i++) if (b[i] == '\n') newlines++;
                 lastByte = b[off + n - 1];
+                bytes += n;
                 return n;
             }
             // this part has ended: close its last line if it left one open and another part follows
@@ -99,6 +104,7 @@ public final class SourceInput extends InputStream {
             if (open && current < parts.size()) {
                 b[off] = '\n';
                 newlines++;
+                bytes++;
                 lastByte = '\n';
                 return 1;
             }

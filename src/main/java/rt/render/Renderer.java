@@ -85,6 +85,8 @@ public final class Renderer {
     public long storedTriangleCount() { return data.geometry.storedTriangleCount(); }
     public int meshInstanceCount() { return data.geometry.instanceCount(); }
     public int bvhNodeCount() { return data.acceleration().nodeCount(); }
+    /** The mesh BVHs' SAH cost (see {@link rt.accel.Bvh#meshSahCost}), for --stats. */
+    public double bvhSahCost() { return data.acceleration().meshSahCost(); }
     public long bvhBuildNanos() { prepare(); return data.bvhBuildNanos(); }
 
     /**

@@ -115,4 +115,26 @@ class BvhSameTreeTest {
             assertThat(Float.floatToRawIntBits(out[3])).isEqualTo(Float.floatToRawIntBits(h < hi ? Math.nextUp(h) : h));
         }
     }
+
+    /** The SAH cost as a recursion over the tree (the flat loop of {@link BvhTree#sahCost} must agree). */
+    static double cost(BvhTree t, int node, double rootArea) {
+        double sum = 0;
+        for (int i = 0; i < 2; i++) {
+            float[] box = new float[6];
+            for (int k = 0; k < 6; k++) box[k] = t.childBound(node, i, k);
+            double a = BvhTree.area(box, 0) / rootArea;
+            sum += t.childCount(node, i) > 0 ? a * t.childCount(node, i) : a + cost(t, t.childRef(node, i), rootArea);
+        }
+        return sum;
+    }
+
+    @Test
+    void theSahCostIsTheHeuristicsSumOverTheTree() {
+        float[] b = BvhTreeTest.randomBoxes(20_000, 9, false);
+        BvhTree t = BvhTree.build(b.clone(), 20_000);
+        double expected = 1 + cost(t, 0, BvhTree.area(t.rootBox, 0));
+        assertThat(t.sahCost()).isCloseTo(expected, org.assertj.core.data.Offset.offset(1e-9 * expected));
+        assertThat(t.sahCost()).isBetween(2.0, 20_000.0);
+        assertThat(BvhTree.build(BvhTreeTest.randomBoxes(3, 1, false), 3).sahCost()).isEqualTo(3); // one leaf
+    }
 }
