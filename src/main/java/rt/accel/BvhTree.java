@@ -23,7 +23,8 @@ import java.util.Arrays;
  * </ul>
  *
  * Interior nodes are numbered in depth-first order, left child first, so a left child
- * mostly follows its parent in memory. The root's own box is {@link #rootBox}; a root that
+ * mostly follows its parent in memory; there are (nodeCount − 1) / 2 of them, and the array
+ * may be longer than that (the build's estimate), the rest of no meaning. The root's own box is {@link #rootBox}; a root that
  * is a leaf has no interior node ({@link #rootCount} &gt; 0).
  *
  * <p>The build keeps, per bin, the bounds of the boxes and of their centroids, so a node's
@@ -56,7 +57,7 @@ public final class BvhTree {
 
     private BvhTree(int[] nodes, int interior, int[] primitives, float[] rootBox, int rootCount) {
         // the builder's estimate of the node count is mostly close: copy only to give back much
-        this.nodes = nodes.length <= NODE * (interior + (interior >> 3) + 16) ? nodes : Arrays.copyOf(nodes, NODE * interior);
+        this.nodes = nodes.length <= NODE * (interior + (interior >> 2) + 1024L) ? nodes : Arrays.copyOf(nodes, NODE * interior);
         this.primitives = primitives;
         System.arraycopy(rootBox, 0, this.rootBox, 0, 6);
         this.rootCount = rootCount;
@@ -79,7 +80,7 @@ public final class BvhTree {
         if (!(root > 0)) return Double.NaN;
         double sum = 1; // the root
         float[] box = new float[6];
-        int interior = nodes.length / NODE;
+        int interior = (nodeCount - 1) / 2;
         for (int n = 0; n < interior; n++) {
             for (int i = 0; i < 2; i++) {
                 for (int k = 0; k < 6; k++) box[k] = childBound(n, i, k);
@@ -129,7 +130,8 @@ public final class BvhTree {
             growCentroid(rootCentroids, 0, bounds, 6 * p);
         }
         if (n == 0) return new BvhTree(new int[0], 0, order, rootBox, 0);
-        Task root = new Task(bounds, order, new byte[n], 0, n, 0, rootBox, rootCentroids, n >= PARALLEL_BUILD);
+        Slab slab = new Slab(n);
+        Task root = new Task(slab, bounds, order, new byte[n], 0, n, 0, rootBox, rootCentroids, n >= PARALLEL_BUILD);
         if (n < PARALLEL_BUILD) {
             root.compute();
             BUILT.addAndGet(n);
@@ -144,28 +146,96 @@ public final class BvhTree {
         }
         if (root.root < 0) return new BvhTree(new int[0], 0, order, rootBox, n);
         int total = root.total();
-        int[] nodes = new int[NODE * total];
-        root.place(nodes, 0);
-        return new BvhTree(nodes, total, order, rootBox, 0);
+        return new BvhTree(slab.layOut(root, total), total, order, rootBox, 0);
     }
 
     /** Subtrees of more than this many boxes are built as tasks of their own (in a parallel build). */
     static final int FORK_AT = 1 << 12;
 
     /**
+     * The one array all tasks of a build write their nodes into, in blocks of {@link #BLOCK}
+     * nodes taken in turn, so that no task copies its nodes into a final array: once all are
+     * built, {@link #layOut} moves them within it into depth-first order. (A task that finds
+     * it full, which the estimate of 0.32 n nodes makes rare, gets blocks of its own, and the
+     * nodes are then copied into a new array.)
+     */
+    static final class Slab {
+        static final int BLOCK_SHIFT = 6, BLOCK = 1 << BLOCK_SHIFT;
+        final int[] nodes;
+        final int capacity;
+        private final java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger();
+        private volatile boolean overflowed;
+
+        Slab(int n) {
+            long want = 16 + 8L * n / 25 + BLOCK * (2L * n / FORK_AT + 2); // the tree, and the tasks' part-filled blocks
+            capacity = (int) Math.min(Integer.MAX_VALUE / NODE, want);
+            nodes = new int[NODE * capacity];
+        }
+
+        /** The first node of a new block for a task, in {@code into}; its array is {@link #nodes} or a private one. */
+        int[] block(int[] base) {
+            int at = next.getAndAdd(BLOCK);
+            if (at >= 0 && at + BLOCK <= capacity) {
+                base[0] = at;
+                return nodes;
+            }
+            overflowed = true;
+            base[0] = 0;
+            return new int[NODE * BLOCK];
+        }
+
+        /** The tree in depth-first order: node i at ints NODE·i of the array returned. */
+        int[] layOut(Task root, int total) {
+            if (overflowed) {
+                int[] out = new int[NODE * total];
+                root.place(out, 0, null);
+                return out;
+            }
+            // every used slot's final index; then each node moved once, following the permutation's chains
+            int used = Math.min(capacity, next.get());
+            int[] finalOf = new int[used];
+            java.util.Arrays.fill(finalOf, -1);
+            root.place(null, 0, finalOf);
+            // a node's final slot is free (never used, or its node already moved away) or holds
+            // the next node to move; finalOf −1 marks a slot whose node needs no more moving
+            int[] carry = new int[NODE], next = new int[NODE];
+            for (int p = 0; p < used; p++) {
+                int d = finalOf[p];
+                if (d < 0 || d == p) continue;
+                System.arraycopy(nodes, NODE * p, carry, 0, NODE);
+                finalOf[p] = -1;
+                while (true) {
+                    int after = d < used ? finalOf[d] : -1;
+                    if (after >= 0) System.arraycopy(nodes, NODE * d, next, 0, NODE);
+                    System.arraycopy(carry, 0, nodes, NODE * d, NODE);
+                    if (d < used) finalOf[d] = -1;
+                    if (after < 0) break;
+                    int[] t = carry;
+                    carry = next;
+                    next = t;
+                    d = after;
+                }
+            }
+            return nodes;
+        }
+    }
+
+    /**
      * The build of the subtree over order[from, to): its own interior nodes in depth-first
      * order, as a build on one thread would number them, less the subtrees it gave to tasks
      * of their own ({@link #kids}); the node where a child task's subtree would have begun is
-     * its place ({@link #kidAt}). In {@link #nodes}, a reference to a child task's root is
-     * −1 − (its index in kids).
+     * its place ({@link #kidAt}). A reference to a child task's root is −1 − (its index in kids).
+     * Own node i is in block i / BLOCK: ints NODE·(blockBase + i % BLOCK) of blockArray.
      */
     static final class Task extends java.util.concurrent.RecursiveAction {
+        final Slab slab;
         final float[] bounds;
         final int[] order;
         final int from, to, depth;
         final float[] nb, cb;
         final boolean fork;
-        int[] nodes = new int[0];
+        int[][] blockArray = new int[4][];
+        int[] blockBase = new int[4];
         int count;
         /** The subtree's root: 0 (its first node) or −1 when it is a leaf. */
         int root;
@@ -176,7 +246,8 @@ public final class BvhTree {
         /** Per box, its bin in the last full binning of the range that holds it (tasks own disjoint ranges). */
         final byte[] bins;
 
-        Task(float[] bounds, int[] order, byte[] bins, int from, int to, int depth, float[] nb, float[] cb, boolean fork) {
+        Task(Slab slab, float[] bounds, int[] order, byte[] bins, int from, int to, int depth, float[] nb, float[] cb, boolean fork) {
+            this.slab = slab;
             this.bins = bins;
             this.bounds = bounds;
             this.order = order;
@@ -188,12 +259,32 @@ public final class BvhTree {
             this.fork = fork;
         }
 
+        /** A new own node: its index. */
+        int alloc() {
+            int i = count++;
+            int b = i >>> Slab.BLOCK_SHIFT;
+            if ((i & (Slab.BLOCK - 1)) == 0) {
+                if (b == blockArray.length) {
+                    blockArray = Arrays.copyOf(blockArray, 2 * b);
+                    blockBase = Arrays.copyOf(blockBase, 2 * b);
+                }
+                int[] base = new int[1];
+                blockArray[b] = slab.block(base);
+                blockBase[b] = base[0];
+            }
+            return i;
+        }
+
+        /** The array that holds own node i. */
+        int[] array(int i) { return blockArray[i >>> Slab.BLOCK_SHIFT]; }
+
+        /** Where own node i begins in {@link #array}. */
+        int at(int i) { return NODE * (blockBase[i >>> Slab.BLOCK_SHIFT] + (i & (Slab.BLOCK - 1))); }
+
         @Override
         protected void compute() {
             Builder b = new Builder(this);
             root = b.node(from, to, depth, nb, cb);
-            nodes = b.nodes;
-            count = b.count;
             if (fork) {
                 long own = to - from;
                 for (int k = 0; k < kidCount; k++) own -= kids[k].to - kids[k].from;
@@ -203,10 +294,11 @@ public final class BvhTree {
                 Task kid = kids[k];
                 kid.join();
                 if (kid.root < 0) { // a leaf after all: the parent's slot says so directly
-                    int o = NODE * kid.parent;
-                    nodes[o + 12 + kid.slot] = kid.from;
-                    if (kid.slot == 0) nodes[o + 14] = (kid.to - kid.from) << 2 | (nodes[o + 14] & 3);
-                    else nodes[o + 15] = kid.to - kid.from;
+                    int[] a = array(kid.parent);
+                    int o = at(kid.parent);
+                    a[o + 12 + kid.slot] = kid.from;
+                    if (kid.slot == 0) a[o + 14] = (kid.to - kid.from) << 2 | (a[o + 14] & 3);
+                    else a[o + 15] = kid.to - kid.from;
                 }
             }
         }
@@ -221,8 +313,13 @@ public final class BvhTree {
             return t;
         }
 
-        /** Writes the subtree's nodes into out from node {@code base} on, in depth-first order. */
-        void place(int[] out, int base) {
+        /**
+         * Gives the subtree's nodes their final indices from {@code base} on, in depth-first
+         * order, and makes their child references final: either copies them into {@code out},
+         * or (out null) rewrites them where they are and records each slab slot's final index
+         * in {@code finalOf}.
+         */
+        void place(int[] out, int base, int[] finalOf) {
             // where each child task's subtree begins: after the own nodes before its place and the subtrees placed before it
             int[] kidBase = new int[kidCount], kidTotal = new int[kidCount];
             int shift = 0;
@@ -235,13 +332,21 @@ public final class BvhTree {
             shift = 0;
             for (int i = 0; i < count; i++) {
                 while (k < kidCount && kidAt[k] <= i) shift += kidTotal[k++];
-                int o = NODE * i, g = NODE * (base + i + shift);
-                System.arraycopy(nodes, o, out, g, NODE);
-                if (nodes[o + 14] >>> 2 == 0) out[g + 12] = global(nodes[o + 12], base, kidBase, kidTotal);
-                if (nodes[o + 15] == 0) out[g + 13] = global(nodes[o + 13], base, kidBase, kidTotal);
+                int[] a = array(i);
+                int o = at(i), g = base + i + shift;
+                int left = a[o + 14] >>> 2 == 0 ? global(a[o + 12], base, kidBase, kidTotal) : a[o + 12];
+                int right = a[o + 15] == 0 ? global(a[o + 13], base, kidBase, kidTotal) : a[o + 13];
+                if (out != null) {
+                    System.arraycopy(a, o, out, NODE * g, NODE);
+                    a = out;
+                    o = NODE * g;
+                } else {
+                    finalOf[o / NODE] = g;
+                }
+                a[o + 12] = left;
+                a[o + 13] = right;
             }
-            for (int j = 0; j < kidCount; j++) if (kids[j].root >= 0) kids[j].place(out, kidBase[j]);
-            nodes = null; // placed: its memory can go
+            for (int j = 0; j < kidCount; j++) if (kids[j].root >= 0) kids[j].place(out, kidBase[j], finalOf);
         }
 
         /** The final index of interior child reference r. */
@@ -269,8 +374,6 @@ public final class BvhTree {
         final Task task;
         final float[] bounds;
         final int[] order;
-        int[] nodes;
-        int count;
         int splitAxis;
         double bestCost;
         /** Per depth: the children's box and centroid bounds (left box, left centroids, right box, right centroids). */
@@ -288,25 +391,10 @@ public final class BvhTree {
             this.task = task;
             this.bounds = task.bounds;
             this.order = task.order;
-            int n = task.to - task.from;
-            // grows if needed: with leaves of up to 4 (3.4 on average) a tree has 0.29–0.32 n interior nodes;
-            // a task that hands its subtrees of more than FORK_AT on keeps at most about one such of its own
-            int own = task.fork && n > 2 * FORK_AT ? FORK_AT : n;
-            nodes = new int[NODE * (int) Math.min(Integer.MAX_VALUE / NODE, 16 + 8L * own / 25)];
             for (int k = 0; k < BINS; k++) {
                 empty(binBox, 6 * k);
                 empty(binCentroids, 6 * k);
             }
-        }
-
-        int alloc() {
-            ensure(count + 1);
-            return count++;
-        }
-
-        void ensure(int need) {
-            if (NODE * (long) need <= nodes.length) return;
-            nodes = Arrays.copyOf(nodes, (int) Math.min(Integer.MAX_VALUE, Math.max(NODE * (long) need, nodes.length * 3L / 2)));
         }
 
         float[][] scratch(int depth) {
@@ -325,11 +413,11 @@ public final class BvhTree {
             float[][] c = scratch(depth);
             int mid = split(from, to, nb, cb, c[0], c[1], c[2], c[3]);
             if (mid < 0) return -1;
-            int me = alloc();
+            int me = task.alloc();
             int axis = splitAxis;
             fill(me, 0, from, mid, depth + 1, c[0], c[1]);
             fill(me, 1, mid, to, depth + 1, c[2], c[3]);
-            nodes[NODE * me + 14] |= axis;
+            task.array(me)[task.at(me) + 14] |= axis;
             return me;
         }
 
@@ -337,26 +425,28 @@ public final class BvhTree {
         void fill(int parent, int slot, int from, int to, int depth, float[] nb, float[] cb) {
             if (task.fork && to - from > FORK_AT && depth < MAX_DEPTH) {
                 // its own task: the box is known now, the reference once the task has decided
-                Task t = new Task(bounds, order, task.bins, from, to, depth, nb.clone(), cb.clone(), true);
+                Task t = new Task(task.slab, bounds, order, task.bins, from, to, depth, nb.clone(), cb.clone(), true);
                 t.parent = parent;
                 t.slot = slot;
-                t.parentCount = count;
+                t.parentCount = task.count;
                 task.addKid(t);
-                int o = NODE * parent;
-                for (int k = 0; k < 6; k++) nodes[o + 6 * slot + k] = Float.floatToRawIntBits(nb[k]);
-                nodes[o + 12 + slot] = -task.kidCount;
-                if (slot == 0) nodes[o + 14] = 0;
-                else nodes[o + 15] = 0;
+                int[] a = task.array(parent);
+                int o = task.at(parent);
+                for (int k = 0; k < 6; k++) a[o + 6 * slot + k] = Float.floatToRawIntBits(nb[k]);
+                a[o + 12 + slot] = -task.kidCount;
+                if (slot == 0) a[o + 14] = 0;
+                else a[o + 15] = 0;
                 t.fork();
                 return;
             }
             int child = node(from, to, depth, nb, cb);
-            int o = NODE * parent; // read after the recursion: it may have grown the array
-            for (int k = 0; k < 6; k++) nodes[o + 6 * slot + k] = Float.floatToRawIntBits(nb[k]);
-            nodes[o + 12 + slot] = child < 0 ? from : child;
+            int[] a = task.array(parent);
+            int o = task.at(parent);
+            for (int k = 0; k < 6; k++) a[o + 6 * slot + k] = Float.floatToRawIntBits(nb[k]);
+            a[o + 12 + slot] = child < 0 ? from : child;
             int leafCount = child < 0 ? to - from : 0;
-            if (slot == 0) nodes[o + 14] = leafCount << 2;
-            else nodes[o + 15] = leafCount;
+            if (slot == 0) a[o + 14] = leafCount << 2;
+            else a[o + 15] = leafCount;
         }
 
         /**

@@ -18,8 +18,11 @@ import java.util.Arrays;
  * to keep its start), so memory never grows with the length of a line.
  */
 final class ChunkReader {
-    /** Bytes per chunk: small enough for two cores to share a 50 MB input evenly, large enough to amortise a hand-over. */
-    static final int DEFAULT_CHUNK = 1 << 20;
+    /**
+     * Bytes per chunk: large enough to amortise a hand-over, small enough that a chunk's parsed
+     * arrays stay below the collector's large-object size and the few in flight are little memory.
+     */
+    static final int DEFAULT_CHUNK = 1 << 18;
 
     /** Takes the parsed chunks, in input order. */
     interface Sink {
@@ -115,7 +118,7 @@ final class ChunkReader {
         try {
             // chunks being parsed, oldest first, and parsed ones ready for reuse
             ArrayDeque<Chunk> inFlight = new ArrayDeque<>(), free = new ArrayDeque<>();
-            int most = 2 * threads + 1;
+            int most = threads + 2;
             workers.submit(first);
             inFlight.add(first);
             while (true) {

@@ -28,8 +28,8 @@ class BvhSameTreeTest {
         assertThat(Arrays.mismatch(now.primitives, old.primitives)).as("first difference in the leaf order, n = %d", n).isEqualTo(-1);
         int interior = (now.nodeCount - 1) / 2;
         if (now.nodeCount == 0 || now.rootCount > 0) interior = 0;
-        assertThat(now.nodes.length).isEqualTo(BvhTree.NODE * interior);
-        assertThat(Arrays.mismatch(Arrays.copyOf(old.nodes, BvhTree.NODE * interior), now.nodes))
+        assertThat(now.nodes.length).isGreaterThanOrEqualTo(BvhTree.NODE * interior);
+        assertThat(Arrays.mismatch(Arrays.copyOf(old.nodes, BvhTree.NODE * interior), Arrays.copyOf(now.nodes, BvhTree.NODE * interior)))
                 .as("first difference in the node array, n = %d", n).isEqualTo(-1);
     }
 

@@ -68,7 +68,7 @@ class BvhTreeTest {
         float[] boxes = randomBoxes(n, 5, true);
         BvhTree t = BvhTree.build(boxes.clone(), n);
         checkTree(boxes, n, t);
-        for (int i = 0; i < t.nodes.length / BvhTree.NODE; i++) {
+        for (int i = 0; i < (t.nodeCount() - 1) / 2; i++) {
             assertThat(t.childCount(i, 0)).isLessThanOrEqualTo(4);
             assertThat(t.childCount(i, 1)).isLessThanOrEqualTo(4);
         }
