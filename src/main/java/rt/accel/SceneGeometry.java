@@ -208,14 +208,18 @@ public final class SceneGeometry {
         double cy = m[o + 4] * v[c] + m[o + 5] * v[c + 1] + m[o + 6] * v[c + 2] + m[o + 7] - ay;
         double cz = m[o + 8] * v[c] + m[o + 9] * v[c + 1] + m[o + 10] * v[c + 2] + m[o + 11] - az;
         unit(by * cz - bz * cy, bz * cx - bx * cz, bx * cy - by * cx, out, 0);
-        double[] n = mesh.normals;
-        boolean curved = !zero(n, a) && !zero(n, b) && !zero(n, c);
+        // the corner normals (the vertices' directions), read where the scene keeps them
+        double[] n = out;
+        mesh.normal(a, n, 3);
+        mesh.normal(b, n, 6);
+        mesh.normal(c, n, 9);
+        boolean curved = !zero(n, 3) && !zero(n, 6) && !zero(n, 9);
         if (!curved) {
             Arrays.fill(out, 3, 12, 0);
         } else {
-            worldNormal(n, a, w, o, out, 3);
-            worldNormal(n, b, w, o, out, 6);
-            worldNormal(n, c, w, o, out, 9);
+            worldNormal(n, 3, w, o, out, 3);
+            worldNormal(n, 6, w, o, out, 6);
+            worldNormal(n, 9, w, o, out, 9);
             double sx = out[3] + out[6] + out[9], sy = out[4] + out[7] + out[10], sz = out[5] + out[8] + out[11];
             if (out[0] * sx + out[1] * sy + out[2] * sz < 0) {
                 out[0] = -out[0];
@@ -330,8 +334,13 @@ public final class SceneGeometry {
          */
         static final int COLLECT_AFTER_BUILD = 1 << 18;
 
-        /** x y z per mesh vertex; its normal (the vertex's direction) is at the same place in {@link #normals}. */
-        final double[] positions, normals;
+        /** x y z per mesh vertex. */
+        final double[] positions;
+        /**
+         * Per mesh vertex, the scene vertex it is: its normal (the vertex's direction, read only
+         * where a ray hits) stays in the scene's vertices rather than in a copy here.
+         */
+        final int[] sceneVertex;
         /** Per triangle, the offsets of its three corners in {@link #positions} (3 × mesh vertex). */
         final int[] corners;
         final Vertices vertices;
@@ -367,7 +376,7 @@ public final class SceneGeometry {
                 }
             }
             positions = new double[3 * m];
-            normals = new double[3 * m];
+            sceneVertex = m == used.length ? used : Arrays.copyOf(used, m);
             Arrays.fill(box, 0, 3, Double.POSITIVE_INFINITY);
             Arrays.fill(box, 3, 6, Double.NEGATIVE_INFINITY);
             for (int j = 0; j < m; j++) {
@@ -376,7 +385,6 @@ public final class SceneGeometry {
                 for (int k = 0; k < 3; k++) {
                     double x = v.component(sv, k);
                     positions[3 * j + k] = x;
-                    normals[3 * j + k] = v.component(sv, 3 + k);
                     box[k] = Math.min(box[k], x);
                     box[3 + k] = Math.max(box[3 + k], x);
                 }
@@ -428,6 +436,14 @@ public final class SceneGeometry {
                     }
                 }
             }
+        }
+
+        /** The normal of the mesh vertex at offset {@code at} of {@link #positions} (3 × its index) into out[to..to+2]. */
+        void normal(int at, double[] out, int to) {
+            int sv = sceneVertex[at / 3];
+            out[to] = vertices.component(sv, 3);
+            out[to + 1] = vertices.component(sv, 4);
+            out[to + 2] = vertices.component(sv, 5);
         }
 
         /** The index in {@link #source} of triangle i. */
