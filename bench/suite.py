@@ -6,6 +6,9 @@ from rt --stats and the GC log. Run through bench/run-suite.sh (which builds the
   suite.py povray [--runs N]             rt against POV-Ray 3.7 and the JVM floor on the three-sphere scenes
   suite.py models [--runs N]             staged real models (RT_MODELS, default ../shared/models) at 1024²
   suite.py scaling [--runs N]            1 and 2 threads on the 10^5-triangle sphere
+  suite.py load   [--runs N] [--big] [--jars A.jar,B.jar]
+                                         issue 17: 10^6 triangles from a file and a pipe (10^7 with --big),
+                                         staging a 10^6-face OBJ and rendering it; wall, CPU, peak RSS, --stats
 
 Every timing is the median wall time of N runs of the whole process; the runs of all
 commands in a table are interleaved round by round, so load from other users of the
@@ -207,11 +210,116 @@ def scaling(args):
     print("10^5-triangle sphere, 1024², " + r.stdout.decode().strip())
 
 
+def obj_from_sphere(rts, obj):
+    """The tessellated sphere's mesh (the lines after its 'rv 0') as an OBJ with normals: v, vn, f a//a b//b c//c."""
+    if os.path.exists(obj):
+        return obj
+    with open(rts) as i, open(obj + ".tmp", "w") as o:
+        on = False
+        for line in i:
+            f = line.split()
+            if not f:
+                continue
+            if f[0] == "rv":
+                on = True
+            elif on and f[0] == "vv":
+                o.write(f"v {f[1]} {f[2]} {f[3]}\nvn {f[4]} {f[5]} {f[6]}\n")
+            elif on and f[0] == "ts":
+                a, b, c = (int(x) + 1 for x in f[1:4])
+                o.write(f"f {a}//{a} {b}//{b} {c}//{c}\n")
+    os.replace(obj + ".tmp", obj)
+    return obj
+
+
+def measured(cmd, stdin=None, stdout=None):
+    """Wall s, CPU s (user + system) and peak RSS (MB) of one run under /usr/bin/time."""
+    out = open(stdout, "wb") if stdout else subprocess.DEVNULL
+    try:
+        with open(stdin or os.devnull, "rb") as i:
+            s = time.perf_counter()
+            r = subprocess.run(["/usr/bin/time", "-f", "%M %U %S"] + cmd, stdin=i, stdout=out, stderr=subprocess.PIPE, text=True)
+            wall = time.perf_counter() - s
+    finally:
+        if stdout:
+            out.close()
+    if r.returncode != 0:
+        raise SystemExit(f"failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr[-2000:]}")
+    kb, user, system = r.stderr.strip().splitlines()[-1].split()
+    return wall, float(user) + float(system), int(kb) / 1024
+
+
+def load_stats(jar, scene):
+    """--stats of one run: read ms and MB/s, build ms, M triangles/s, SAH cost, render ms."""
+    r = subprocess.run(["java", "-jar", jar, "--stats", "-o", os.devnull, scene], stdout=subprocess.DEVNULL,
+                       stderr=subprocess.PIPE, text=True)
+    e = r.stderr
+    m = re.search(r"lines read in ([\d.]+) ms", e)
+    read = float(m.group(1)) if m else float("nan")
+    m = re.search(r"\(([\d.]+) MB, ([\d.]+) MB/s\)", e)
+    mbs = float(m.group(2)) if m else float("nan")
+    m = re.search(r"(\d+) triangles stored.*BVH nodes built in ([\d.]+) ms", e)
+    tri, build = (int(m.group(1)), float(m.group(2))) if m else (0, float("nan"))
+    m = re.search(r"SAH cost ([\d.]+)", e)
+    sah = m.group(1) if m else "—"
+    m = re.search(r"render ([\d.]+) ms", e)
+    render = float(m.group(1)) if m else float("nan")
+    return read, mbs, build, tri / build / 1e3 if build == build and build > 0 else float("nan"), sah, render
+
+
+def load(args):
+    """Issue 17's rows: whole-process wall / CPU / peak RSS, every command of every jar interleaved."""
+    jars = [os.path.abspath(j) for j in (args.jars.split(",") if args.jars else [JAR])]
+    s6 = generate("sphere-1e6", "sphere", "1000000")
+    scenes = {"10^6 triangles, file": s6}
+    if args.big:
+        scenes["10^7 triangles, file"] = generate("sphere-1e7", "sphere", "10000000")
+    empty = os.path.join(OUT, "sphere-1e6-empty.rts")
+    if not os.path.exists(empty):
+        with open(s6) as i, open(empty, "w") as o:
+            for line in i:
+                if line.startswith("rv "):
+                    break
+                o.write(line)
+    obj = obj_from_sphere(s6, os.path.join(OUT, "sphere-1e6.obj"))
+    rows = {}
+    for j in jars:
+        for name, path in scenes.items():
+            rows[(j, name)] = (["java", "-jar", j, "-o", os.devnull, path], None, None)
+        rows[(j, "10^6 triangles, pipe")] = (["sh", "-c", f"cat {s6} | java -jar {j} > /dev/null"], None, None)
+        rows[(j, "empty scene (RSS base)")] = (["java", "-jar", j, "-o", os.devnull, empty], None, None)
+        staged = os.path.join(OUT, f"staged-1e6-{abs(hash(j)) % 10000}.rts")
+        rows[(j, "stage a 10^6-face OBJ")] = (["java", "-cp", j, "rt.tools.Generate", "obj", "--stage", obj], None, staged)
+        rows[(j, "render the staged OBJ")] = (["java", "-jar", j, "-o", os.devnull, staged], None, None)
+    got = {k: [] for k in rows}
+    for _ in range(args.runs):
+        for k, (cmd, stdin, stdout) in rows.items():
+            got[k].append(measured(cmd, stdin, stdout))
+    print(f"load average at the end: {' '.join(f'{x:.2f}' for x in os.getloadavg())}; median of {args.runs} interleaved runs")
+    print()
+    print("| jar | input | wall (s) | CPU (s) | CPU ÷ wall | peak RSS (MB) | above empty (B/triangle) |")
+    print("|---|---|---:|---:|---:|---:|---:|")
+    for (j, name), v in got.items():
+        w, c, m = (statistics.median(x[i] for x in v) for i in range(3))
+        base = statistics.median(x[2] for x in got[(j, "empty scene (RSS base)")])
+        n = 1e7 if "10^7" in name else 1e6
+        per = f"{(m - base) * 1048576 / (0.998 * n):.0f}" if "triangles, file" in name else ""
+        print(f"| {os.path.basename(j)} | {name} | {w:.2f} | {c:.2f} | {c / w:.2f} | {m:.0f} | {per} |")
+    print()
+    print("| jar | input | read (ms) | MB/s | BVH build (ms) | M triangles/s | SAH cost | render (ms) |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    for j in jars:
+        for name, path in scenes.items():
+            read, mbs, build, mtri, sah, render = load_stats(j, path)
+            print(f"| {os.path.basename(j)} | {name} | {read:.0f} | {mbs:.0f} | {build:.0f} | {mtri:.2f} | {sah} | {render:.0f} |")
+
+
 if __name__ == "__main__":
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["suite", "povray", "models", "scaling", "xmx"])
+    p.add_argument("what", choices=["suite", "povray", "models", "scaling", "xmx", "load"])
+    p.add_argument("--big", action="store_true", help="load: also the 10^7-triangle sphere")
+    p.add_argument("--jars", help="load: comma-separated jars to compare (default: RT_JAR or target/rt.jar)")
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--quick", action="store_true", help="leave out the 10^6-triangle and instanced scenes")
     a = p.parse_args()
     os.makedirs(OUT, exist_ok=True)
-    {"suite": suite, "povray": povray, "models": models, "scaling": scaling, "xmx": xmx}[a.what](a)
+    {"suite": suite, "povray": povray, "models": models, "scaling": scaling, "xmx": xmx, "load": load}[a.what](a)

@@ -1,9 +1,7 @@
 package rt.tools;
 
-import java.io.BufferedWriter;
 import java.io.IOException;
 import java.io.InputStreamReader;
-import java.io.OutputStreamWriter;
 import java.io.PrintStream;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
@@ -54,7 +52,7 @@ public final class Generate {
             }
         }
         try {
-            Writer w = new BufferedWriter(new OutputStreamWriter(stdout, StandardCharsets.US_ASCII), 1 << 16);
+            Writer w = new AsciiWriter(stdout);
             if (args.length < 2) return usage(err, args.length == 0 ? null : args[0] + " needs arguments");
             if (args[0].equals("obj")) return obj(args, w, err);
             SceneText s = new SceneText(w);
