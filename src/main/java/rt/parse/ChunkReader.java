@@ -150,35 +150,33 @@ final class ChunkReader {
      * false when nothing is left. At the end of the input the last line need not end with LF.
      */
     private boolean fill(Chunk c) throws IOException {
-        int capacity = Math.max(chunkSize, carryLength + 1);
-        if (c.bytes == null || c.bytes.length < capacity) c.bytes = new byte[capacity];
-        byte[] b = c.bytes;
+        // read up to `want` bytes: the chunk size, more only while one line does not fit
+        int want = Math.max(chunkSize, carryLength + 1);
+        byte[] b = c.bytes = room(c.bytes, want);
         System.arraycopy(carry, 0, b, 0, carryLength);
         int n = carryLength;
         carryLength = 0;
         while (true) {
-            // read until the buffer is full or the input ends
-            while (n < b.length && !eof) {
-                int r = in.read(b, n, b.length - n);
+            while (n < want && !eof) {
+                int r = in.read(b, n, want - n);
                 if (r < 0) {
                     eof = true;
                 } else {
-                    if (skipping) r = skip(b, n, r);
-                    n += r;
                     bytesRead += r;
+                    n += skipping ? skip(b, n, r) : r;
                 }
             }
-            if (lastLineEnd(b, n) >= 0) break;
-            if (eof) break;
-            // no line end in a full buffer: one line longer than the buffer
-            if (b.length <= LineTokenizer.MAX_LINE + 1) {
-                b = c.bytes = Arrays.copyOf(b, Math.min(2 * b.length, LineTokenizer.MAX_LINE + 2));
+            if (eof || lastLineEnd(b, n) >= 0) break;
+            // no line end in `want` bytes: one line longer than that
+            if (want <= LineTokenizer.MAX_LINE + 1) {
+                want = Math.min(2 * want, LineTokenizer.MAX_LINE + 2);
             } else {
                 // keep MAX_LINE + 1 bytes of it, skip the rest up to its LF (read in pieces of 64 KiB)
                 n = LineTokenizer.MAX_LINE + 1;
-                if (b.length < n + (1 << 16)) b = c.bytes = Arrays.copyOf(b, n + (1 << 16));
+                want = n + (1 << 16);
                 skipping = true;
             }
+            b = c.bytes = room(b, want);
         }
         progress.read(bytesRead);
         int end = n;
@@ -191,6 +189,14 @@ final class ChunkReader {
         }
         c.length = end;
         return end > 0;
+    }
+
+    /** b, or a copy of it with room for {@code want} bytes (grown at least twofold, up to what the longest line needs). */
+    private static byte[] room(byte[] b, int want) {
+        if (b != null && b.length >= want) return b;
+        int most = LineTokenizer.MAX_LINE + 2 + (1 << 16);
+        int size = b == null ? want : Math.max(want, Math.min(2 * b.length, most));
+        return b == null ? new byte[size] : Arrays.copyOf(b, size);
     }
 
     /** The index of the last LF in b[0, n), or −1. */

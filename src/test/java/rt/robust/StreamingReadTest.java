@@ -11,8 +11,7 @@ import rt.parse.SceneReader;
 /**
  * The reader streams (RTS-SPEC §1: read once, front to back): skipping a million comment
  * lines allocates almost nothing (no String or array per line, no copy of the text), and a
- * million mixed lines are read whole. The chunked reader's buffers (a few chunks of 1 MiB in
- * flight, reused) are the one allocation, the same for any length of input. Allocation is measured per thread with HotSpot's
+ * million mixed lines are read whole. Allocation is measured per thread with HotSpot's
  * {@code com.sun.management.ThreadMXBean}, which is exact and independent of the GC.
  */
 class StreamingReadTest {
@@ -30,7 +29,7 @@ class StreamingReadTest {
         assertThat(r.lines()).isEqualTo(1_000_000);
         assertThat(r.diagnostics()).isEmpty();
         assertThat(in.bytes()).isGreaterThan(70_000_000);
-        assertThat(used).as("bytes allocated while reading").isLessThan(8_000_000);
+        assertThat(used).as("bytes allocated while reading").isLessThan(2_000_000);
     }
 
     @Test
