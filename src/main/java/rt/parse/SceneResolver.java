@@ -186,6 +186,11 @@ final class SceneResolver {
         boolean singular = t.transform.isSingular();
         Vertices v = vertices;
         int n = t.lines.size(), kept = 0;
+        // a big mesh is checked on all cores first; only one with a triangle to leave out (and report) takes the pass below
+        if (n >= AllRenderable.GRAIN && !singular
+                && java.util.concurrent.ForkJoinPool.commonPool().invoke(new AllRenderable(corners, v, 0, n))) {
+            return new Triangles(t.transform, n, corners, t.materials, t.lines);
+        }
         IntRuns materials = null, lines = null; // made once a triangle is left out
         for (int i = 0; i < n; i++) {
             int a = corners.get(3 * i), b = corners.get(3 * i + 1), c = corners.get(3 * i + 2), line = t.lines.get(i);
@@ -215,17 +220,53 @@ final class SceneResolver {
                 : new Triangles(t.transform, kept, corners, materials, lines);
     }
 
+    /** Whether triangles from..to−1 all pass {@link #valid(int, int, int, int, boolean, Vertices)} under a non-singular CMT. */
+    private static final class AllRenderable extends java.util.concurrent.RecursiveTask<Boolean> {
+        static final int GRAIN = 1 << 15;
+        final IntChunks corners;
+        final Vertices v;
+        final int from, to;
+
+        AllRenderable(IntChunks corners, Vertices v, int from, int to) {
+            this.corners = corners;
+            this.v = v;
+            this.from = from;
+            this.to = to;
+        }
+
+        @Override
+        protected Boolean compute() {
+            if (to - from > GRAIN) {
+                int mid = (from + to) >>> 1;
+                AllRenderable right = new AllRenderable(corners, v, mid, to);
+                right.fork();
+                boolean left = new AllRenderable(corners, v, from, mid).compute();
+                return right.join() && left;
+            }
+            int count = v.count();
+            for (int i = from; i < to; i++) {
+                int a = corners.get(3 * i), b = corners.get(3 * i + 1), c = corners.get(3 * i + 2);
+                if (a >= count || b >= count || c >= count || zeroArea(a, b, c, v)) return false;
+            }
+            return true;
+        }
+    }
+
+    /** The normal (p_b − p_a) × (p_c − p_a) is exactly zero. */
+    private static boolean zeroArea(int a, int b, int c, Vertices v) {
+        double ax = v.component(a, 0), ay = v.component(a, 1), az = v.component(a, 2);
+        double ex = v.component(b, 0) - ax, ey = v.component(b, 1) - ay, ez = v.component(b, 2) - az;
+        double fx = v.component(c, 0) - ax, fy = v.component(c, 1) - ay, fz = v.component(c, 2) - az;
+        return ey * fz - ez * fy == 0 && ez * fx - ex * fz == 0 && ex * fy - ey * fx == 0;
+    }
+
     /** Whether triangle a b c can be rendered; if not, says why at its line. */
     private boolean valid(int a, int b, int c, int line, boolean singularTransform, Vertices v) {
         boolean ok = indexOk(a, line, "ts");
         ok &= indexOk(b, line, "ts");
         ok &= indexOk(c, line, "ts");
         if (!ok) return false;
-        // the normal (p_b − p_a) × (p_c − p_a), exactly zero for a degenerate triangle
-        double ax = v.component(a, 0), ay = v.component(a, 1), az = v.component(a, 2);
-        double ex = v.component(b, 0) - ax, ey = v.component(b, 1) - ay, ez = v.component(b, 2) - az;
-        double fx = v.component(c, 0) - ax, fy = v.component(c, 1) - ay, fz = v.component(c, 2) - az;
-        if (ey * fz - ez * fy == 0 && ez * fx - ex * fz == 0 && ex * fy - ey * fx == 0) {
+        if (zeroArea(a, b, c, v)) {
             diagnostics.warning(line, "ts: triangle " + a + " " + b + " " + c + " has zero area; left out");
             return false;
         }

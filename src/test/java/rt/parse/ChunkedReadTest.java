@@ -122,4 +122,29 @@ class ChunkedReadTest {
             assertThat(SceneDump.of(ReaderAccess.chunked(input, size, 4))).isEqualTo(expected);
         }
     }
+
+    @Test
+    void aBigMeshIsCheckedOnAllCoresAndItsBadTrianglesStillReportedInOrder() {
+        // over the resolver's parallel check's grain: a clean mesh, then the same with bad triangles in it
+        int n = 3 * 40_000;
+        StringBuilder clean = new StringBuilder();
+        for (int i = 0; i < n / 3; i++) clean.append("vv ").append(i).append(" 0 0 0 0 1\nvv ").append(i).append(" 1 0 0 0 1\nvv ")
+                .append(i).append(" 0 1 0 0 1\n");
+        for (int i = 0; i < n / 3; i++) clean.append("ts ").append(3 * i).append(' ').append(3 * i + 1).append(' ').append(3 * i + 2).append('\n');
+        ReadResult ok = ReaderAccess.chunked(clean.toString().getBytes(StandardCharsets.US_ASCII), 1 << 16, 2);
+        assertThat(ok.diagnostics()).isEmpty();
+        assertThat(ok.scene().root().triangleCount()).isEqualTo(n / 3);
+        String bad = clean + "ts 0 0 1\nts 5 6 " + n + "\nts 7 8 9\nts " + (n + 1) + " 3 " + (n + 2) + "\n";
+        ReadResult r = ReaderAccess.chunked(bad.getBytes(StandardCharsets.US_ASCII), 1 << 16, 2);
+        int first = n + n / 3 + 1;
+        assertThat(r.diagnostics()).extracting(Diagnostic::format).containsExactly(
+                "rts:" + first + ": warning: ts: triangle 0 0 1 has zero area; left out",
+                "rts:" + (first + 1) + ": error: ts: vertex index " + n + " does not exist (the input has " + n + " vertices, 0.."
+                        + (n - 1) + "); left out",
+                "rts:" + (first + 3) + ": error: ts: vertex index " + (n + 1) + " does not exist (the input has " + n
+                        + " vertices, 0.." + (n - 1) + "); left out",
+                "rts:" + (first + 3) + ": error: ts: vertex index " + (n + 2) + " does not exist (the input has " + n
+                        + " vertices, 0.." + (n - 1) + "); left out");
+        assertThat(r.scene().root().triangleCount()).isEqualTo(n / 3 + 1);
+    }
 }
