@@ -221,8 +221,10 @@ public final class Main implements Callable<Integer> {
         long start = System.nanoTime();
         ReadResult read;
         long inputBytes;
-        // a long load shows its progress on a terminal, as a long render does
-        LoadProgress load = window || explainPixels != null || !Terminal.isTerminal(2) ? null : new LoadProgress(err, size(scene));
+        // a long load shows its progress on a terminal, as a long render does (not while the user types the scene there)
+        boolean typed = scene.isEmpty() && Terminal.isTerminal(0);
+        LoadProgress load = window || explainPixels != null || typed || !Terminal.isTerminal(2) ? null
+                : new LoadProgress(err, size(scene));
         try (SourceInput in = input(scene)) {
             read = SceneReader.read(in, load);
             inputBytes = in.bytesRead();
