@@ -28,6 +28,7 @@ public final class SourceInput extends InputStream {
     private boolean startedCurrent; // a byte of the current part has been delivered
     private int lastByte = '\n';
     private int newlines;           // line ends delivered so far
+    private long bytes;             // bytes delivered so far
 
     private SourceInput(List<String> names, List<InputStream> parts) {
         this.names = names;
@@ -93,6 +94,9 @@ public final class SourceInput extends InputStream {
         return new SourceMap(Arrays.copyOf(recordedNames, recorded), Arrays.copyOf(firstLines, recorded), recorded);
     }
 
+    /** Bytes delivered so far (the line ends put between parts included). */
+    public long bytesRead() { return bytes; }
+
     @Override
     public int read() throws IOException {
         byte[] one = new byte[1];
@@ -107,8 +111,10 @@ public final class SourceInput extends InputStream {
             int n = parts.get(current).read(b, off, len);
             if (n > 0) {
                 if (!startedCurrent) record();
-                for (int i = off; i < off + n; i++) if (b[i] == '\n') newlines++;
+                // line ends place the parts that follow: the last part's need no counting
+                if (current < parts.size() - 1) for (int i = off; i < off + n; i++) if (b[i] == '\n') newlines++;
                 lastByte = b[off + n - 1];
+                bytes += n;
                 return n;
             }
             // this part has ended: close its last line if it left one open and another part follows
@@ -119,6 +125,7 @@ public final class SourceInput extends InputStream {
             if (open && current < parts.size()) {
                 b[off] = '\n';
                 newlines++;
+                bytes++;
                 lastByte = '\n';
                 return 1;
             }
