@@ -1,3 +1,5 @@
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.lang.reflect.Method;
 import java.net.URL;
 import java.net.URLClassLoader;
@@ -9,7 +11,10 @@ import java.util.Arrays;
  * Render time of two builds of rt, loaded side by side in one JVM (a class loader each) and
  * alternated A B, B A, A B, ... after three warm-up renders each: a load-independent
  * comparison on a shared, noisy machine, as the median of the per-pair ratios B/A with its
- * quartiles. Run it A/A first to see the noise floor.
+ * quartiles. Run it A/A first to see the noise floor. With one thread the render runs on the
+ * calling thread, and its CPU time is measured (another process's load does not count);
+ * with more, wall time. JVM flags apply to both builds (-XX:TieredStopAtLevel=1 compares
+ * the C1 code that short whole-process renders run).
  *
  * <pre>
  * javac -d bench-out bench/TwoBuilds.java
@@ -35,6 +40,11 @@ public class TwoBuilds {
         return new Build(renderer, render, sceneClass.getMethod("camera").invoke(s));
     }
 
+    private static final ThreadMXBean THREADS = ManagementFactory.getThreadMXBean();
+
+    /** Nanoseconds: this thread's CPU time for a one-thread render (it runs on this thread), else wall time. */
+    private static long now(int threads) { return threads == 1 ? THREADS.getCurrentThreadCpuTime() : System.nanoTime(); }
+
     public static void main(String[] args) throws Exception {
         int rounds = Integer.parseInt(args[2]), threads = Integer.parseInt(args[3]);
         for (int k = 4; k < args.length; k++) {
@@ -56,9 +66,9 @@ public class TwoBuilds {
             for (int i = 0; i < rounds; i++) {
                 for (int j = 0; j < 2; j++) {
                     boolean isA = (j == 0) == (i % 2 == 0);
-                    long t0 = System.nanoTime();
+                    long t0 = now(threads);
                     (isA ? a : b).render();
-                    double ms = (System.nanoTime() - t0) / 1e6;
+                    double ms = (now(threads) - t0) / 1e6;
                     if (isA) ta[i] = ms;
                     else tb[i] = ms;
                 }
@@ -67,7 +77,7 @@ public class TwoBuilds {
             Arrays.sort(ta);
             Arrays.sort(tb);
             Arrays.sort(ratio);
-            System.out.printf("%-24s %dx%d spp %d: A %.1f ms, B %.1f ms (medians of %d); B/A %.3f (quartiles %.3f-%.3f)%n",
+            System.out.printf("%-24s %dx%d spp %d: A %.1f ms, B %.1f ms (" + (threads == 1 ? "thread CPU" : "wall") + ") (medians of %d); B/A %.3f (quartiles %.3f-%.3f)%n",
                     Path.of(spec[0]).getFileName(), w, h, spp, ta[rounds / 2], tb[rounds / 2], rounds,
                     ratio[rounds / 2], ratio[rounds / 4], ratio[3 * rounds / 4]);
         }
