@@ -63,6 +63,13 @@ class Tracer {
     private double px, py, pz, gx, gy, gz, nx, ny, nz;
     private boolean blended;
     private int convexFrom;
+    /**
+     * Whether {@link #shade} found the unit view vector v = −d/|d| of the last hit (it does
+     * where it lights the hit), and its offset for rays leaving it: {@link #reflect} needs
+     * d/|d|, which is −v to the bit ((−a)/b = −(a/b) in IEEE arithmetic), and the same offset.
+     */
+    private boolean viewed;
+    private double vx, vy, vz, offset;
 
     Tracer(SceneData s) {
         this.s = s;
@@ -211,10 +218,15 @@ class Tracer {
         final double ksr = m[mo + 6], ksg = m[mo + 7], ksb = m[mo + 8];
         if (PROBES) probeHit(hit, x, y, z, gx, gy, gz, nx, ny, nz, outside, material, r, gr, b);
 
+        boolean viewed = false;
+        double vx = 0, vy = 0, vz = 0, offset = 0;
         if (s.lightCount > 0 && (s.diffuse || s.specular || !s.skipWork)) { // ambient only: no loop
             double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            double vx = -dx / dlen, vy = -dy / dlen, vz = -dz / dlen;
-            double offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, x, y, z);
+            vx = -dx / dlen;
+            vy = -dy / dlen;
+            vz = -dz / dlen;
+            offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, x, y, z);
+            viewed = true;
             // where precise-mode shadow rays start: the hit point, or on a curved triangle the
             // smooth surface over it (else its flat facets shadow each other near the terminator)
             double sx = x, sy = y, sz = z;
@@ -289,6 +301,11 @@ class Tracer {
         this.nz = nz;
         this.blended = blended;
         this.convexFrom = convexFrom;
+        this.viewed = viewed;
+        this.vx = vx;
+        this.vy = vy;
+        this.vz = vz;
+        this.offset = offset;
         return true;
     }
 
@@ -296,11 +313,21 @@ class Tracer {
     private void reflect() {
         double nlen = Math.sqrt(nx * nx + ny * ny + nz * nz);
         double ux = nx / nlen, uy = ny / nlen, uz = nz / nlen;
-        double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
-        double ddx = dx / dlen, ddy = dy / dlen, ddz = dz / dlen;
+        double ddx, ddy, ddz, offset;
+        if (viewed) { // what shade found: the same doubles
+            ddx = -vx;
+            ddy = -vy;
+            ddz = -vz;
+            offset = this.offset;
+        } else {
+            double dlen = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            ddx = dx / dlen;
+            ddy = dy / dlen;
+            ddz = dz / dlen;
+            offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, px, py, pz);
+        }
         double dn = ddx * ux + ddy * uy + ddz * uz;
         double rx = ddx - 2 * dn * ux, ry = ddy - 2 * dn * uy, rz = ddz - 2 * dn * uz;
-        double offset = RELATIVE_OFFSET * magnitude(ox, oy, oz, px, py, pz);
         // Leave on the incoming side (g faces it, and r·g = −d·g ≥ 0 there), unless a curved
         // triangle's blended normal sends r through the surface. Not the sign of r·g alone:
         // for a ray tangent to a sphere it is rounding noise and could start r inside.
