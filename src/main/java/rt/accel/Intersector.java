@@ -354,7 +354,8 @@ public final class Intersector {
             for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, 0)) return true;
             return false;
         }
-        if (top.nodeCount == 0 || !(rootEntry(top, tMin, tMax) <= tMax)) return false;
+        if (top.nodeCount == 0 || tMax < Double.POSITIVE_INFINITY && segmentMisses(top.rootBox, tMin, tMax)
+                || !(rootEntry(top, tMin, tMax) <= tMax)) return false;
         if (top.rootCount > 0) return occludedInTopLeaf(0, top.rootCount, tMin, tMax, 0);
         // any hit will do, so no order: the left child first
         final int[] n = top.nodes;
@@ -406,7 +407,8 @@ public final class Intersector {
             for (int i = 0; i < mesh.count; i++) if (triangle(mesh, i, tMin, tMax) < tMax) return true;
             return false;
         }
-        if (b.nodeCount == 0 || !(rootEntry(b, tMin, tMax) <= tMax)) return false;
+        if (b.nodeCount == 0 || tMax < Double.POSITIVE_INFINITY && segmentMisses(b.rootBox, tMin, tMax)
+                || !(rootEntry(b, tMin, tMax) <= tMax)) return false;
         if (!shearReady) shearSetUp();
         if (b.rootCount > 0) return occludedInMeshLeaf(b, mesh, 0, b.rootCount, tMin, tMax);
         final int[] n = b.nodes;
@@ -438,6 +440,25 @@ public final class Intersector {
     private boolean occludedInMeshLeaf(BvhTree b, Mesh mesh, int first, int count, double tMin, double tMax) {
         for (int k = first, end = first + count; k < end; k++) if (triangle(mesh, k, tMin, tMax) < tMax) return true;
         return false;
+    }
+
+    /**
+     * Whether the segment o + t·d, t in [tMin, tMax] (tMax finite), lies outside box b[0..5]
+     * on some axis by a clear margin, found without the slab test's reciprocals: then the slab
+     * test fails too. Per axis the segment spans [o + tMin·d, o + tMax·d] (either order); the
+     * margin, 1e-9 of the coordinates' magnitude, is millions of times the few ulps by which
+     * those ends and the slab test's distances (b − o)·(1/d) can be off. An axis where d is 0
+     * is outside exactly where the slab test's ±∞ distances say so; NaN never culls.
+     */
+    private boolean segmentMisses(float[] b, double tMin, double tMax) {
+        return axisMisses(ox, dx, b[0], b[3], tMin, tMax) || axisMisses(oy, dy, b[1], b[4], tMin, tMax)
+                || axisMisses(oz, dz, b[2], b[5], tMin, tMax);
+    }
+
+    private static boolean axisMisses(double o, double d, double lo, double hi, double tMin, double tMax) {
+        double a = o + tMin * d, e = o + tMax * d;
+        double slack = 1e-9 * (Math.abs(o) + Math.abs(e) + Math.abs(lo) + Math.abs(hi));
+        return a < lo - slack && e < lo - slack || a > hi + slack && e > hi + slack;
     }
 
     /** {@link #boxEntry} for a tree's root box, making the ray's box set-up first if it has none yet. */
@@ -621,13 +642,31 @@ public final class Intersector {
         return ((p[a] - ox) * nx + (p[a + 1] - oy) * ny + (p[a + 2] - oz) * nz) / (dx * nx + dy * ny + dz * nz);
     }
 
-    /** Ray against plane i: t = (q − o)·n / (d·n); a ray parallel to the plane misses it. */
+    /**
+     * Ray against plane i: t = (q − o)·n / (d·n); a ray parallel to the plane misses it. The
+     * division is skipped where its operands already decide (for tMin ≥ 0): opposite signs
+     * (t ≤ 0, a ray leaving the plane), or |num| below half of tMin·|d·n| (t is then below
+     * tMin even after three roundings: the shadow rays of points on the plane itself), or
+     * above twice tMax·|d·n|. The test's answer is the division's, bit for bit.
+     */
     double plane(int i, double tMin, double tMax) {
         final double[] p = g.planes;
         int o = 6 * i;
         double dn = dx * p[o + 3] + dy * p[o + 4] + dz * p[o + 5];
         if (dn == 0) return Double.POSITIVE_INFINITY;
-        double t = ((p[o] - ox) * p[o + 3] + (p[o + 1] - oy) * p[o + 4] + (p[o + 2] - oz) * p[o + 5]) / dn;
+        double num = (p[o] - ox) * p[o + 3] + (p[o + 1] - oy) * p[o + 4] + (p[o + 2] - oz) * p[o + 5];
+        if (tMin >= 0 && planeDecided(num, dn, tMin, tMax)) return Double.POSITIVE_INFINITY;
+        double t = num / dn;
         return t > tMin && t < tMax ? t : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * For tMin ≥ 0: true where num / dn certainly lies outside (tMin, tMax) (false leaves it to
+     * the division; NaN operands are left to it too, and miss there as well).
+     */
+    private static boolean planeDecided(double num, double dn, double tMin, double tMax) {
+        if (num > 0 ? dn < 0 : num < 0 ? dn > 0 : num == 0) return true; // t ≤ 0 (±0 when num is ±0)
+        double an = Math.abs(num), ad = Math.abs(dn);
+        return an < 0.5 * tMin * ad || an > 2 * tMax * ad;
     }
 }
