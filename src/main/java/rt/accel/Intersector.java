@@ -532,6 +532,15 @@ public final class Intersector {
             if (b * b - dd * cc < -1e-9 * (b * b + dd * (oc2 + r2))) return Double.POSITIVE_INFINITY;
             if (b > 0 && cc > 1e-9 * oc2 && tMin >= 0) return Double.POSITIVE_INFINITY;
         }
+        return sphereRoots(i, r2, tMin, tMax);
+    }
+
+    // Split from sphere() so that the rejection above, which ends most sphere tests (92 % of
+    // 3s-with-checks'), is small enough (under C2's 325 bytes for hot calls) to be inlined
+    // where spheres are tested: the call is made only where a root may lie.
+
+    /** The rest of {@link #sphere}: the robust roots, in the unit sphere's space. */
+    private double sphereRoots(int i, double r2, double tMin, double tMax) {
         final double[] a = g.sphereToUnit;
         int o = 12 * i;
         double fx = a[o] * ox + a[o + 1] * oy + a[o + 2] * oz + a[o + 3];
