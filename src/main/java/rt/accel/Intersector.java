@@ -451,13 +451,21 @@ public final class Intersector {
      * is outside exactly where the slab test's ±∞ distances say so; NaN never culls.
      */
     private boolean segmentMisses(float[] b, double tMin, double tMax) {
-        return axisMisses(ox, dx, b[0], b[3], tMin, tMax) || axisMisses(oy, dy, b[1], b[4], tMin, tMax)
-                || axisMisses(oz, dz, b[2], b[5], tMin, tMax);
-    }
-
-    private static boolean axisMisses(double o, double d, double lo, double hi, double tMin, double tMax) {
-        double a = o + tMin * d, e = o + tMax * d;
-        double slack = 1e-9 * (Math.abs(o) + Math.abs(e) + Math.abs(lo) + Math.abs(hi));
+        // one axis after the other, written out: C1 would call a helper per axis
+        double lo = b[0], hi = b[3], a = ox + tMin * dx, e = ox + tMax * dx;
+        double slack = 1e-9 * (Math.abs(ox) + Math.abs(e) + Math.abs(lo) + Math.abs(hi));
+        if (a < lo - slack && e < lo - slack || a > hi + slack && e > hi + slack) return true;
+        lo = b[1];
+        hi = b[4];
+        a = oy + tMin * dy;
+        e = oy + tMax * dy;
+        slack = 1e-9 * (Math.abs(oy) + Math.abs(e) + Math.abs(lo) + Math.abs(hi));
+        if (a < lo - slack && e < lo - slack || a > hi + slack && e > hi + slack) return true;
+        lo = b[2];
+        hi = b[5];
+        a = oz + tMin * dz;
+        e = oz + tMax * dz;
+        slack = 1e-9 * (Math.abs(oz) + Math.abs(e) + Math.abs(lo) + Math.abs(hi));
         return a < lo - slack && e < lo - slack || a > hi + slack && e > hi + slack;
     }
 
@@ -664,18 +672,12 @@ public final class Intersector {
         double dn = dx * p[o + 3] + dy * p[o + 4] + dz * p[o + 5];
         if (dn == 0) return Double.POSITIVE_INFINITY;
         double num = (p[o] - ox) * p[o + 3] + (p[o + 1] - oy) * p[o + 4] + (p[o + 2] - oz) * p[o + 5];
-        if (tMin >= 0 && planeDecided(num, dn, tMin, tMax)) return Double.POSITIVE_INFINITY;
+        if (tMin >= 0) { // decided without the division? (NaN operands are left to it, and miss there too)
+            if (num > 0 ? dn < 0 : num < 0 ? dn > 0 : num == 0) return Double.POSITIVE_INFINITY; // t ≤ 0 (±0 for num ±0)
+            double an = Math.abs(num), ad = Math.abs(dn);
+            if (an < 0.5 * tMin * ad || an > 2 * tMax * ad) return Double.POSITIVE_INFINITY;
+        }
         double t = num / dn;
         return t > tMin && t < tMax ? t : Double.POSITIVE_INFINITY;
-    }
-
-    /**
-     * For tMin ≥ 0: true where num / dn certainly lies outside (tMin, tMax) (false leaves it to
-     * the division; NaN operands are left to it too, and miss there as well).
-     */
-    private static boolean planeDecided(double num, double dn, double tMin, double tMax) {
-        if (num > 0 ? dn < 0 : num < 0 ? dn > 0 : num == 0) return true; // t ≤ 0 (±0 when num is ±0)
-        double an = Math.abs(num), ad = Math.abs(dn);
-        return an < 0.5 * tMin * ad || an > 2 * tMax * ad;
     }
 }
