@@ -21,14 +21,15 @@ import rt.compare.Tolerance;
 
 /** {@code rt compare EXPECTED ACTUAL}: the command line of {@link rt.compare}. */
 @Command(name = "compare", mixinStandardHelpOptions = true, versionProvider = Main.Version.class, sortOptions = false,
+        header = "Compares images, or folders of them, pixel by pixel",
         description = {
             "Compares images: two image files, or two folders whose NAME.png files are matched by name "
                     + "(an image missing on either side fails). Prints one line per pair (name, largest channel "
                     + "difference, pixels more than --max levels off, PSNR, ok or FAIL), then a summary.", ""},
-        footer = {"", "Exit status:", "  0  every pair is within --max/--frac", "  1  some pair is not, differs in size, or is missing",
-            "  2  bad command line", "  3  an image is unreadable or a path does not exist,",
-            "     or --heat/--report cannot be written",
-            "", "Colours are compared on red, green and blue in levels 0-255 (alpha is ignored).",
+        exitCodeListHeading = "%nExit status:%n",
+        exitCodeList = {"0:every pair is within --max/--frac", "1:some pair is not, differs in size, or is missing",
+            "2:bad command line", "3:an image is unreadable or a path does not exist, or --heat/--report cannot be written"},
+        footer = {"", "Colours are compared on red, green and blue in levels 0-255 (alpha is ignored).",
             "", "Examples:",
             "  rt compare expected.png mine.png",
             "  rt compare --report report.html expected-images/course renders"})

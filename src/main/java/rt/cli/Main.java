@@ -40,18 +40,19 @@ import rt.window.ViewWindow;
                     + "and writes a PNG image to standard output or to the --output file (or, with --window, "
                     + "shows it in a window you can move the view in). With --output-dir, each FILE is a scene "
                     + "of its own, rendered to DIR/NAME.png in one run.", ""},
-        footer = {"", "Exit status:", "  0  image written (input messages, if any, were printed), or the window closed",
-            "  1  --strict, and the input had warnings or errors: no image", "  2  bad command line",
-            "  3  input unreadable, output unwritable, or standard output is a terminal;",
-            "     or --window found no display",
-            "  4  internal error",
-            "  With --output-dir: the worst over the scenes, in the order 4, 3, 1, 0.",
-            "", "Messages about the input go to standard error as FILE:LINE: warning|error: text",
+        exitCodeListHeading = "%nExit status:%n",
+        exitCodeList = {"0:image written (input messages, if any, were printed), or the window closed",
+            "1:--strict, and the input had warnings or errors: no image", "2:bad command line",
+            "3:input unreadable, output unwritable, or standard output is a terminal; or --window found no display",
+            "4:internal error"},
+        footer = {"", "Messages about the input go to standard error as FILE:LINE: warning|error: text",
             "(rts:LINE when the scene comes from standard input)",
-            "", "Examples:", "  java -jar rt.jar < scene.rts > out.png",
-            "  java -jar rt.jar --output-dir renders scenes/course/*.rts",
-            "  java -jar rt.jar compare expected-images/course renders",
-            "  (rt compare --help documents compare)"})
+            "", "Examples:", "  rt < scene.rts > out.png",
+            "  rt --output-dir renders scenes/course/*.rts",
+            "  rt compare expected-images/course renders",
+            "  rt generate knot 20000 > knot.obj && rt stage knot.obj | rt > knot.png",
+            "  (rt COMMAND --help documents each command; a scene file named like a",
+            "  command is given as ./NAME)"})
 public final class Main implements Callable<Integer> {
     @Parameters(arity = "0..*", paramLabel = "FILE", description = "scene files, read in order as one input (default: standard input)")
     private List<Path> files = new ArrayList<>();
@@ -60,13 +61,14 @@ public final class Main implements Callable<Integer> {
     private Path output;
 
     @Option(names = "--output-dir", paramLabel = "DIR", description = "batch: render each FILE as a scene of its own into DIR/NAME.png"
-            + " (NAME: the file name without .rts; DIR is made if missing), the other options applying to all")
+            + " (NAME: the file name without .rts; DIR is made if missing), the other options applying to all;"
+            + " the exit status is the worst over the scenes, in the order 4, 3, 1, 0")
     private Path outputDir;
 
     @Option(names = "--size", paramLabel = "WxH", converter = SizeConverter.class, description = "image size (default: 512x512)")
     Size size = new Size(512, 512);
 
-    @Option(names = "--threads", paramLabel = "N", description = "render threads (default: all cores, ${DEFAULT-VALUE}); the image is the same for any N")
+    @Option(names = "--threads", paramLabel = "N", description = "render threads (default: all cores); the image is the same for any N")
     private int threads = Runtime.getRuntime().availableProcessors();
 
     @Option(names = "--spp", paramLabel = "N", description = "samples per pixel, stratified over the pixel (default: 1, the reference;"
@@ -99,7 +101,8 @@ public final class Main implements Callable<Integer> {
             + " (X, Y) (0,0 top left) with the scene lines it came from, as rendered with the other options; repeatable")
     private List<String> explain = new ArrayList<>();
 
-    @Option(names = "--explain-format", paramLabel = "FORMAT", description = "text (default) or json (one document a line)")
+    @Option(names = "--explain-format", paramLabel = "FORMAT", completionCandidates = ExplainFormats.class,
+            description = "text (default) or json (one document a line)")
     private String explainFormat; // null: not given
     /** With --explain: the pixels, x and y in turn. */
     private int[] explainPixels;
@@ -125,8 +128,7 @@ public final class Main implements Callable<Integer> {
     public static int run(String[] args, PrintStream out, PrintStream err) {
         Main direct = FastPath.parse(args, err);
         if (direct != null) return direct.callReportingErrors();
-        CommandLine cl = new CommandLine(new Main(err));
-        cl.addSubcommand("compare", new CompareCommand(out, err));
+        CommandLine cl = commandLine(out, err);
         cl.setOut(new java.io.PrintWriter(out, true));
         cl.setErr(new java.io.PrintWriter(err, true));
         cl.setExecutionExceptionHandler((e, cmd, parsed) -> crashed(e, err));
@@ -150,6 +152,37 @@ public final class Main implements Callable<Integer> {
         } catch (Error e) { // picocli hands on Errors; no stack trace reaches the user
             return crashed(e, err);
         }
+    }
+
+    /** The subcommands' names: a scene file of such a name is given as {@code ./NAME}. */
+    static final java.util.Set<String> SUBCOMMANDS = java.util.Set.of("compare", "generate", "stage");
+
+    /**
+     * rt's command line with its subcommands, as it runs, and as the build writes the man page
+     * and the shell completion from it (one definition of every option).
+     */
+    static CommandLine commandLine(PrintStream out, PrintStream err) {
+        CommandLine cl = new CommandLine(new Main(err));
+        cl.addSubcommand("compare", new CompareCommand(out, err));
+        CommandLine generate = new CommandLine(new GenerateCommand(out, err));
+        generate.setUnmatchedOptionsArePositionalParams(true); // obj's options are Generate's to parse
+        generate.getCommandSpec().usageMessage().description(concat(generate.getCommandSpec().usageMessage().description(),
+                GenerateCommand.kindHelp()));
+        cl.addSubcommand("generate", generate);
+        cl.addSubcommand("stage", new StageCommand(out, err));
+        return cl;
+    }
+
+    private static String[] concat(String[] a, String[] b) {
+        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, all, a.length, b.length);
+        return all;
+    }
+
+    /** The values of --explain-format, for the completion. */
+    static final class ExplainFormats implements Iterable<String> {
+        @Override
+        public java.util.Iterator<String> iterator() { return List.of("text", "json").iterator(); }
     }
 
     /** The one-line report of a failure inside rt (a bug, or memory too small for the scene). */
@@ -375,7 +408,7 @@ public final class Main implements Callable<Integer> {
                             }
                         }
                         default -> {
-                            if (a.startsWith("-") || value != null || a.equals("compare")) return null; // compare: a subcommand
+                            if (a.startsWith("-") || value != null || SUBCOMMANDS.contains(a)) return null; // a subcommand
                             m.files.add(Path.of(a));
                         }
                     }
@@ -426,11 +459,31 @@ public final class Main implements Callable<Integer> {
         }
     }
 
-    static final class Version implements CommandLine.IVersionProvider {
+    /**
+     * What {@code rt --version} says: the version and the commit rt was built from, as the
+     * build wrote them into {@code rt/cli/build.properties} (pom.xml: {@code git rev-parse} at
+     * build time; a build outside a git checkout says so). {@link #text()} is the one source.
+     */
+    public static final class Version implements CommandLine.IVersionProvider {
         @Override
-        public String[] getVersion() {
-            String v = Main.class.getPackage().getImplementationVersion();
-            return new String[] {"rt " + (v == null ? "(development build)" : v)};
+        public String[] getVersion() { return new String[] {text()}; }
+
+        /** {@code rt 1.0.0 (commit 0123456789ab)}, and what is known short of that. */
+        public static String text() {
+            java.util.Properties p = new java.util.Properties();
+            try (java.io.InputStream in = Main.class.getResourceAsStream("build.properties")) {
+                if (in == null) return "rt (development build: no build information)";
+                p.load(in);
+            } catch (IOException e) {
+                return "rt (development build: no build information)";
+            }
+            return describe(p.getProperty("version", ""), p.getProperty("commit", ""), p.getProperty("dirty", ""));
+        }
+
+        static String describe(String version, String commit, String dirty) {
+            String v = "rt " + (version.isEmpty() || version.startsWith("${") ? "(unknown version)" : version);
+            if (commit.isEmpty() || commit.startsWith("${")) return v + " (built outside a git checkout: commit unknown)";
+            return v + " (commit " + commit + (dirty.isEmpty() || dirty.startsWith("${") ? "" : ", with uncommitted changes") + ")";
         }
     }
 }

@@ -13,6 +13,8 @@ import java.util.Map;
 final class Warnings {
     static final int PER_KIND = 3;
     private final PrintStream err;
+    /** The head of a note: the command, {@code rt stage} say. */
+    private final String name;
 
     /** How many warnings of one kind one file had. */
     private static final class Tally {
@@ -27,7 +29,12 @@ final class Warnings {
 
     private final Map<String, Tally> tallies = new LinkedHashMap<>();
 
-    Warnings(PrintStream err) { this.err = err; }
+    Warnings(PrintStream err) { this(err, "generate"); }
+
+    Warnings(PrintStream err, String name) {
+        this.err = err;
+        this.name = name;
+    }
 
     /** A problem at one line of a file; {@code kind} groups the messages that are counted together. */
     void warn(String file, int line, String kind, String text) {
@@ -36,7 +43,7 @@ final class Warnings {
     }
 
     /** A message about the whole conversion. */
-    void note(String text) { err.println("generate: " + text); }
+    void note(String text) { err.println(name + ": " + text); }
 
     /** Prints, for each kind that had more than {@link #PER_KIND} messages, how many were not shown. */
     void finish() {

@@ -51,7 +51,8 @@ class FastPathTest {
     @Test
     void anythingElseIsLeftToPicocli() {
         String[][] lines = {{"--help"}, {"-h"}, {"--version"}, {"--bogus"}, {"--size"}, {"--size", "12"}, {"--threads", "x"},
-            {"--stats=yes"}, {"--"}, {"-"}, {"-o"}, {"--window"}, {"--output-dir"}, {"compare", "a.png", "b.png"}, {"--size", "8x8", "compare", "a", "b"}};
+            {"--stats=yes"}, {"--"}, {"-"}, {"-o"}, {"--window"}, {"--output-dir"}, {"compare", "a.png", "b.png"}, {"--size", "8x8", "compare", "a", "b"},
+            {"generate", "sphere", "10"}, {"stage", "m.obj"}, {"scene.rts", "stage"}, {"--precise", "generate"}};
         for (String[] args : lines) assertThat(Main.FastPath.parse(args, ERR)).as(String.join(" ", args)).isNull();
     }
 }
