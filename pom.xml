@@ -169,6 +169,120 @@
     </plugins>
   </build>
   <profiles>
+    <!-- The installable rt: `mvn -B -Pdist package` writes target/rt-VERSION.tar.gz (src/dist/assembly.xml):
+         bin/rt (the launcher, src/dist/bin/rt), lib/rt.jar, share/man/man1/rt.1 and
+         share/bash-completion/completions/rt, both made here from rt's own command line
+         (src/dist/java/rt/cli/DistDocs.java: picocli-codegen's man-page generator, picocli's
+         AutoComplete; asciidoctor turns the page into troff), the README and the LICENSE.
+         `mvn -B -Pdist verify` then runs the *IT tests (failsafe) on the unpacked archive. -->
+    <profile>
+      <id>dist</id>
+      <dependencies>
+        <dependency>
+          <groupId>info.picocli</groupId>
+          <artifactId>picocli-codegen</artifactId>
+          <version>${picocli.version}</version>
+          <scope>test</scope>
+        </dependency>
+      </dependencies>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>build-helper-maven-plugin</artifactId>
+            <version>3.6.0</version>
+            <executions>
+              <execution>
+                <id>add-dist-source</id>
+                <phase>generate-test-sources</phase>
+                <goals><goal>add-test-source</goal></goals>
+                <configuration>
+                  <sources><source>src/dist/java</source></sources>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.5.0</version>
+            <executions>
+              <execution>
+                <id>man-and-completion</id>
+                <phase>prepare-package</phase>
+                <goals><goal>java</goal></goals>
+                <configuration>
+                  <mainClass>rt.cli.DistDocs</mainClass>
+                  <classpathScope>test</classpathScope>
+                  <arguments>
+                    <argument>${project.build.directory}/dist/man-parts</argument>
+                    <argument>${project.build.directory}/dist/completion/rt</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.asciidoctor</groupId>
+            <artifactId>asciidoctor-maven-plugin</artifactId>
+            <version>3.1.1</version>
+            <executions>
+              <execution>
+                <id>man</id>
+                <phase>prepare-package</phase>
+                <goals><goal>process-asciidoc</goal></goals>
+                <configuration>
+                  <sourceDirectory>src/dist/man</sourceDirectory>
+                  <outputDirectory>${project.build.directory}/dist/man</outputDirectory>
+                  <backend>manpage</backend>
+                  <attributes>
+                    <parts>${project.build.directory}/dist/man-parts</parts>
+                    <rt-version>${project.version}</rt-version>
+                  </attributes>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-assembly-plugin</artifactId>
+            <version>3.7.1</version>
+            <executions>
+              <execution>
+                <id>dist</id>
+                <phase>package</phase>
+                <goals><goal>single</goal></goals>
+                <configuration>
+                  <descriptors><descriptor>src/dist/assembly.xml</descriptor></descriptors>
+                  <finalName>rt-${project.version}</finalName>
+                  <appendAssemblyId>false</appendAssemblyId>
+                  <tarLongFileMode>posix</tarLongFileMode>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-failsafe-plugin</artifactId>
+            <version>3.5.2</version>
+            <executions>
+              <execution>
+                <goals>
+                  <goal>integration-test</goal>
+                  <goal>verify</goal>
+                </goals>
+              </execution>
+            </executions>
+            <configuration>
+              <systemPropertyVariables>
+                <rt.dist.archive>${project.build.directory}/rt-${project.version}.tar.gz</rt.dist.archive>
+                <rt.dist.jar>${project.build.directory}/rt.jar</rt.dist.jar>
+              </systemPropertyVariables>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
     <!-- Every benchmark lives under bench/ (bench/README.md); its Java sources (bench/java: JMH
          kernels, the accuracy benchmark) are compiled only with this profile, so `mvn test` and
          rt.jar never see them. bench/run-jmh.sh and bench/accuracy.sh build and run them. -->
