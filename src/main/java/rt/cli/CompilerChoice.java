@@ -70,11 +70,22 @@ final class CompilerChoice {
         choose(estimatedRays(options, TYPICAL_SHADOW_LIGHTS));
     }
 
+    /**
+     * Set ({@code -Drt.training=true}) in the run bin/rt makes its class-data archive with
+     * (CDS, or JDK 25's AOT cache). The archive keeps each method as the run left it, its
+     * "not to be compiled by C2" mark included: a directive given there would keep the per-ray
+     * code from C2 in every later run, long renders too (3s-with-checks at 1024², JDK 17: 35 %
+     * more CPU). So it goes through the same steps, its classes archived, with a pattern that
+     * matches no method.
+     */
+    static final boolean TRAINING = Boolean.getBoolean("rt.training");
+
     /** The first choice holds for the process: code C1 has compiled finally stays C1's. */
     static synchronized void choose(double rays) {
         if (decided) return;
         decided = true;
-        if (rays <= C1_RAY_LIMIT) keepToC1(RAY_CODE);
+        if (TRAINING) keepToC1("\"rt/cli/CompilerChoice$NoSuchClass.noSuchMethod\"");
+        else if (rays <= C1_RAY_LIMIT) keepToC1(RAY_CODE);
     }
 
     /**
