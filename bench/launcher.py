@@ -110,7 +110,7 @@ def archive_for(jdk, d, flags, env):
     if not os.path.exists(path):
         os.makedirs(os.path.dirname(path), exist_ok=True)
         make = [f"-XX:AOTCacheOutput={path}"] if aot else [f"-XX:ArchiveClassesAtExit={path}"]
-        subprocess.run([java] + flags + make + ["-jar", jar, "--size", "256x256", "-o", "/dev/null",
+        subprocess.run([java] + flags + make + ["-Drt.training=true", "-jar", jar, "--size", "256x256", "-o", "/dev/null",
                         os.path.join(d, "share", "rt", "training.rts")], env=env, check=True,
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return ([f"-XX:AOTCache={path}", "-Xlog:aot=off,cds=off"] if aot else [f"-XX:SharedArchiveFile={path}", "-Xlog:cds=off,cds+dynamic=off"])

@@ -68,6 +68,7 @@ def memory(jars, runs):
     sphere = os.path.join(OUT, "sphere-1e6.rts")
     if not os.path.exists(sphere):
         with open(sphere, "wb") as f:
+            # the old entry (an alias of rt generate), which jars built before the subcommand have too
             subprocess.run(["java", "-cp", jars[0], "rt.tools.Generate", "sphere", "1000000"], stdout=f, check=True)
     empty = os.path.join(OUT, "sphere-1e6-empty.rts")
     triangles = 0

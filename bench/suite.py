@@ -59,7 +59,7 @@ def generate(name, *args):
     path = os.path.join(OUT, name + ".rts")
     if not os.path.exists(path):
         with open(path, "wb") as f:
-            r = subprocess.run(["java", "-cp", JAR, "rt.tools.Generate", *args], stdout=f)
+            r = subprocess.run(["java", "-jar", JAR, "generate", *args], stdout=f)
         if r.returncode != 0:
             raise SystemExit("generator failed: " + " ".join(args))
     return path

@@ -253,15 +253,40 @@ class DistributionIT {
      * java that logs its arguments stands in for the JDK (its release file copied), and the jar
      * is rebuilt (one more entry: same classes, other bytes).
      */
+    /** A JDK folder whose bin/java logs its arguments to {@code log} and runs {@code jdk}'s; its release file copied. */
+    static Path standIn(Path jdk, String name, Path log) throws IOException {
+        Path bin = Files.createDirectories(tmp.resolve(name + "/bin"));
+        Path java = Files.writeString(bin.resolve("java"), "#!/bin/sh\necho \"$*\" >> '" + log + "'\nexec '"
+                + jdk.resolve("bin/java") + "' \"$@\"\n");
+        Files.setPosixFilePermissions(java, PosixFilePermissions.fromString("rwxr-xr-x"));
+        Files.copy(jdk.resolve("release"), bin.getParent().resolve("release"));
+        return bin.getParent();
+    }
+
+    /**
+     * The last command line the stand-in ran, up to its jar, given a render long enough for
+     * C2 (800², 4.5·10⁶ rays by CompilerChoice's estimate) under -XX:+PrintCompilation: the
+     * per-ray code must reach tier 4. (A training run that left CompilerChoice's directive in
+     * the archive kept it to C1 in every later run: 35 % more CPU on long renders.)
+     */
+    static void assertArchiveLeavesC2ToLongRenders(Path jdk, Path log) throws Exception {
+        List<String> calls = Files.readAllLines(log);
+        List<String> words = new ArrayList<>(List.of(calls.get(calls.size() - 1).split(" ")));
+        List<String> cmd = new ArrayList<>(List.of(jdk.resolve("bin/java").toString(), "-XX:+PrintCompilation"));
+        cmd.addAll(words.subList(0, words.indexOf("-jar") + 2));
+        cmd.addAll(List.of("--size", "800x800", "-o", "/dev/null", SCENE.toString()));
+        Run r = run(cmd, user("unused"), null, tmp);
+        assertThat(r.rc()).as(r.err()).isZero();
+        assertThat(String.join(" ", cmd)).containsPattern("-XX:(SharedArchiveFile|AOTCache)=\\S+\\.(jsa|aot)");
+        assertThat(r.text()).containsPattern("\\s4\\s+rt\\.render\\.Tracer::shade ");
+    }
+
     @Test
     void anArchiveIsUsedOnlyWithItsJdkAndItsJar() throws Exception {
-        Path fake = Files.createDirectories(tmp.resolve("fake-jdk/bin"));
         Path log = tmp.resolve("java-args.log");
-        Path java = Files.writeString(fake.resolve("java"), "#!/bin/sh\necho \"$*\" >> '" + log + "'\nexec '" + JAVA + "' \"$@\"\n");
-        Files.setPosixFilePermissions(java, PosixFilePermissions.fromString("rwxr-xr-x"));
-        Files.copy(Path.of(System.getProperty("java.home"), "release"), fake.getParent().resolve("release"));
+        Path fake = standIn(Path.of(System.getProperty("java.home")), "fake-jdk", log);
         Map<String, String> env = user("cache-keys");
-        env.put("JAVA_HOME", fake.getParent().toString());
+        env.put("JAVA_HOME", fake.toString());
         Run jar = javaJar(null, SMALL);
 
         assertSameAsJavaJar(rt(env, null, SMALL), jar);
@@ -270,7 +295,8 @@ class DistributionIT {
         String archive = made.get(0).toString();
         assertSameAsJavaJar(rt(env, null, SMALL), jar);
         List<String> calls = Files.readAllLines(log);
-        assertThat(calls.get(calls.size() - 1)).contains(archive).endsWith("-jar " + home.resolve("lib/rt.jar"));
+        assertThat(calls.get(calls.size() - 1)).contains(archive).endsWith("-jar " + home.resolve("lib/rt.jar") + " " + String.join(" ", SMALL));
+        assertArchiveLeavesC2ToLongRenders(Path.of(System.getProperty("java.home")), log);
 
         // another JDK (the real one, not the stand-in): an archive of its own
         Map<String, String> real = user("cache-keys");
@@ -319,11 +345,14 @@ class DistributionIT {
     void anotherJdkRendersTheSameWithItsOwnArchive() throws Exception {
         org.junit.jupiter.api.Assumptions.assumeTrue(Files.isExecutable(JDK25.resolve("bin/java")), "JDK 25 is not installed");
         Map<String, String> env = user("cache-25");
-        env.put("JAVA_HOME", JDK25.toString());
+        Path log = tmp.resolve("java-25-args.log");
+        env.put("JAVA_HOME", standIn(JDK25, "jdk-25", log).toString());
         Run jar = javaJar(null, SMALL);
         assertSameAsJavaJar(rt(env, null, SMALL), jar);
         assertThat(archivesWhenTrained("cache-25")).singleElement().matches(p -> p.toString().endsWith(".aot"));
         assertSameAsJavaJar(rt(env, null, SMALL), jar);
+        assertThat(Files.readAllLines(log).get(Files.readAllLines(log).size() - 1)).contains("-XX:AOTCache=");
+        assertArchiveLeavesC2ToLongRenders(JDK25, log);
         assertSameAsJavaJar(rt(env, null, "--strict", MESSY.toString()), javaJar(null, "--strict", MESSY.toString()));
     }
 
