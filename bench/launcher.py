@@ -177,7 +177,7 @@ def main():
     a = p.parse_args()
     a.sizes = ["512x512"]
     small = [(SCENE, "512x512")]
-    large = [(SCENE, "2048x2048"), (os.path.join(ROOT, "scenes", "showcase.rts"), "1024x1024")]
+    large = [(SCENE, "1024x1024"), (os.path.join(ROOT, "scenes", "showcase.rts"), "1024x1024")]
     if os.environ.get("RT_BIG"):  # e.g. a 10^6-triangle mesh: rt generate sphere 1000000 > big.rts
         large.append((os.environ["RT_BIG"], "512x512"))
     a.renders = small if a.small else large if a.large else small + large
