@@ -267,18 +267,27 @@ class DistributionIT {
      * The last command line the stand-in ran, up to its jar, given a render long enough for
      * C2 (800², 4.5·10⁶ rays by CompilerChoice's estimate) under -XX:+PrintCompilation: the
      * per-ray code must reach tier 4. (A training run that left CompilerChoice's directive in
-     * the archive kept it to C1 in every later run: 35 % more CPU on long renders.)
+     * the archive kept it to C1 in every later run: 35 % more CPU on long renders.) And a short
+     * one, whose per-ray code C1 must compile.
      */
-    static void assertArchiveLeavesC2ToLongRenders(Path jdk, Path log) throws Exception {
+    static void assertArchiveLeavesTheCompilersAlone(Path jdk, Path log) throws Exception {
         List<String> calls = Files.readAllLines(log);
         List<String> words = new ArrayList<>(List.of(calls.get(calls.size() - 1).split(" ")));
         List<String> cmd = new ArrayList<>(List.of(jdk.resolve("bin/java").toString(), "-XX:+PrintCompilation"));
         cmd.addAll(words.subList(0, words.indexOf("-jar") + 2));
-        cmd.addAll(List.of("--size", "800x800", "-o", "/dev/null", SCENE.toString()));
-        Run r = run(cmd, user("unused"), null, tmp);
-        assertThat(r.rc()).as(r.err()).isZero();
         assertThat(String.join(" ", cmd)).containsPattern("-XX:(SharedArchiveFile|AOTCache)=\\S+\\.(jsa|aot)");
+        List<String> longRender = new ArrayList<>(cmd), shortRender = new ArrayList<>(cmd);
+        longRender.addAll(List.of("--size", "800x800", "-o", "/dev/null", SCENE.toString()));
+        Run r = run(longRender, user("unused"), null, tmp);
+        assertThat(r.rc()).as(r.err()).isZero();
         assertThat(r.text()).containsPattern("\\s4\\s+rt\\.render\\.Tracer::shade ");
+        // a short render: CompilerChoice keeps the per-ray code to C1, which compiles it (tier 1);
+        // an archive that left it marked as queued kept it interpreted (JDK 17, 10 times the CPU)
+        shortRender.addAll(List.of("--size", "256x256", "-o", "/dev/null", SCENE.toString()));
+        r = run(shortRender, user("unused"), null, tmp);
+        assertThat(r.rc()).as(r.err()).isZero();
+        assertThat(r.text()).containsPattern("\\s1\\s+rt\\.render\\.Tracer::shade ")
+                .containsPattern("\\s1\\s+rt\\.accel\\.Intersector::occluded ");
     }
 
     @Test
@@ -296,7 +305,7 @@ class DistributionIT {
         assertSameAsJavaJar(rt(env, null, SMALL), jar);
         List<String> calls = Files.readAllLines(log);
         assertThat(calls.get(calls.size() - 1)).contains(archive).endsWith("-jar " + home.resolve("lib/rt.jar") + " " + String.join(" ", SMALL));
-        assertArchiveLeavesC2ToLongRenders(Path.of(System.getProperty("java.home")), log);
+        assertArchiveLeavesTheCompilersAlone(Path.of(System.getProperty("java.home")), log);
 
         // another JDK (the real one, not the stand-in): an archive of its own
         Map<String, String> real = user("cache-keys");
@@ -352,7 +361,7 @@ class DistributionIT {
         assertThat(archivesWhenTrained("cache-25")).singleElement().matches(p -> p.toString().endsWith(".aot"));
         assertSameAsJavaJar(rt(env, null, SMALL), jar);
         assertThat(Files.readAllLines(log).get(Files.readAllLines(log).size() - 1)).contains("-XX:AOTCache=");
-        assertArchiveLeavesC2ToLongRenders(JDK25, log);
+        assertArchiveLeavesTheCompilersAlone(JDK25, log);
         assertSameAsJavaJar(rt(env, null, "--strict", MESSY.toString()), javaJar(null, "--strict", MESSY.toString()));
     }
 
