@@ -391,7 +391,7 @@ class DistributionIT {
         env.put("RT_JAVA_OPTS", "-Xmx1m -XX:+UseG1GC");
         Run small = rt(env, null, SMALL);
         assertThat(small.rc()).isNotZero(); // 1 MB of heap: the JVM cannot even start rt
-        env.put("RT_JAVA_OPTS", "-XX:+UseG1GC -Dunused=1"); // a collector of the user's: none of the launcher's beside it
+        env.put("RT_JAVA_OPTS", "-XX:+UseSerialGC -Dunused=1");
         assertSameAsJavaJar(rt(env, null, SMALL), javaJar(null, SMALL));
         archivesWhenTrained("cache-opts");
     }
