@@ -3,7 +3,8 @@
 time, runs of all commands of a table taken in turn, round by round (as suite.py does), so that
 load from other users of the machine falls on all of them alike: compare the ratios.
 
-  launcher.py startup [--runs N]   bin/rt (its archive made) against java -jar, per JDK
+  launcher.py startup [--runs N] [--sizes 16x16,512x512]
+                                   bin/rt (its archive made) against java -jar, per JDK
   launcher.py flags [--runs N]     which JVM flags win, with the archive, small and large renders
   launcher.py first [--runs N]     the first run (no archive yet: it is made in the background)
 
@@ -172,10 +173,11 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("table", choices=["startup", "flags", "first"])
     p.add_argument("--runs", type=int, default=10)
+    p.add_argument("--sizes", default="512x512", help="startup: the render sizes, comma-separated (16x16: fixed costs alone)")
     p.add_argument("--small", action="store_true", help="flags: the small render only (3s-with-checks at 512x512)")
     p.add_argument("--large", action="store_true", help="flags: the large renders only")
     a = p.parse_args()
-    a.sizes = ["512x512"]
+    a.sizes = a.sizes.split(",")
     small = [(SCENE, "512x512")]
     large = [(SCENE, "1024x1024"), (os.path.join(ROOT, "scenes", "showcase.rts"), "1024x1024")]
     if os.environ.get("RT_BIG"):  # e.g. a 10^6-triangle mesh: rt generate sphere 1000000 > big.rts
