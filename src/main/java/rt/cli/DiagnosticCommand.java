@@ -81,15 +81,26 @@ final class DiagnosticCommand {
     /**
      * Where {@code AccessibleObject}'s {@code override} flag (what {@code setAccessible(true)}
      * sets) lies in a {@code Method}: the one byte in which two copies of one method differ
-     * after one of them is made accessible the ordinary way.
+     * after one of them is made accessible the ordinary way. Checked before it is used: there
+     * must be exactly one such byte, 1 against 0, and setting it in a third copy must make
+     * that copy report itself accessible; else nothing is written anywhere.
      */
+    @SuppressWarnings("deprecation") // isAccessible() reads the override flag itself: the check wanted
     private static long overrideOffset(sun.misc.Unsafe unsafe) throws ReflectiveOperationException {
         Method a = DiagnosticCommand.class.getDeclaredMethod("featureRelease"), b = DiagnosticCommand.class.getDeclaredMethod("featureRelease");
         a.setAccessible(true);
+        long found = -1;
         for (long offset = 8; offset < 64; offset++) {
-            if (unsafe.getByte(a, offset) != unsafe.getByte(b, offset)) return offset;
+            byte x = unsafe.getByte(a, offset), y = unsafe.getByte(b, offset);
+            if (x == y) continue;
+            if (found >= 0 || x != 1 || y != 0) throw new NoSuchFieldException("AccessibleObject.override: not one flag byte");
+            found = offset;
         }
-        throw new NoSuchFieldException("AccessibleObject.override");
+        if (found < 0) throw new NoSuchFieldException("AccessibleObject.override");
+        Method c = DiagnosticCommand.class.getDeclaredMethod("featureRelease");
+        unsafe.putBoolean(c, found, true);
+        if (!c.isAccessible()) throw new NoSuchFieldException("AccessibleObject.override: not where it seemed");
+        return found;
     }
 
     static int featureRelease() {

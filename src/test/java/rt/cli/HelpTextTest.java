@@ -12,12 +12,11 @@ class HelpTextTest {
     @Test
     void theKeptHelpIsPicocliRenderingForAnyNumberOfCores() {
         for (boolean ansi : new boolean[] {false, true}) {
-            for (int threads : new int[] {1, 2, 7, 9, 10, 16, 64, 99, 100, 128, 999}) {
-                assertThat(HelpText.rendered(ansi, threads)).as("ansi %s, %d cores", ansi, threads)
+            for (int threads : new int[] {1, 2, 7, 9, 10, 16, 64, 99, 100, 128, 999, 1000, 65536}) {
+                assertThat(HelpText.rendered(ansi)).as("ansi %s, %d cores", ansi, threads)
                         .isNotNull().isEqualTo(HelpText.picocli(ansi, threads));
             }
         }
-        assertThat(HelpText.rendered(false, 1000)).as("four digits: left to picocli").isNull();
     }
 
     @Test
