@@ -74,43 +74,6 @@
       </resource>
     </resources>
     <plugins>
-      <!-- The commit rt is built from, for its version option: git at build time, into the properties rt.commit
-           and rt.dirty (non-empty: uncommitted changes to tracked files). Only where this folder is a
-           git checkout itself (its own .git, a folder or a worktree's file): a source tree unpacked
-           inside some other repository must not take that one's commit. Without git, or outside a
-           checkout, the properties stay unset and rt says it was built outside a git checkout. -->
-      <plugin>
-        <groupId>org.apache.maven.plugins</groupId>
-        <artifactId>maven-antrun-plugin</artifactId>
-        <version>3.1.0</version>
-        <executions>
-          <execution>
-            <id>commit</id>
-            <phase>initialize</phase>
-            <goals><goal>run</goal></goals>
-            <configuration>
-              <exportAntProperties>true</exportAntProperties>
-              <target xmlns:if="ant:if">
-                <available file="${basedir}/.git" property="rt.checkout"/>
-                <exec if:set="rt.checkout" executable="git" dir="${basedir}" outputproperty="rt.commit" errorproperty="rt.git.error"
-                      failifexecutionfails="false" failonerror="false">
-                  <arg line="rev-parse --short=12 HEAD"/>
-                </exec>
-                <exec if:set="rt.checkout" executable="git" dir="${basedir}" outputproperty="rt.git.status" errorproperty="rt.git.error2"
-                      failifexecutionfails="false" failonerror="false">
-                  <arg line="status --porcelain --untracked-files=no"/>
-                </exec>
-                <condition property="rt.dirty" value="yes">
-                  <and>
-                    <isset property="rt.git.status"/>
-                    <length string="${rt.git.status}" when="greater" length="0"/>
-                  </and>
-                </condition>
-              </target>
-            </configuration>
-          </execution>
-        </executions>
-      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
@@ -203,6 +166,36 @@
         <artifactId>maven-antrun-plugin</artifactId>
         <version>3.1.0</version>
         <executions>
+          <!-- The commit rt is built from, for its version option: git at build time, into the properties rt.commit
+               and rt.dirty (non-empty: uncommitted changes to tracked files). Only where this folder is a
+               git checkout itself (its own .git, a folder or a worktree's file): a source tree unpacked
+               inside some other repository must not take that one's commit. Without git, or outside a
+               checkout, the properties stay unset and rt says it was built outside a git checkout. -->
+          <execution>
+            <id>commit</id>
+            <phase>initialize</phase>
+            <goals><goal>run</goal></goals>
+            <configuration>
+              <exportAntProperties>true</exportAntProperties>
+              <target xmlns:if="ant:if">
+                <available file="${basedir}/.git" property="rt.checkout"/>
+                <exec if:set="rt.checkout" executable="git" dir="${basedir}" outputproperty="rt.commit" errorproperty="rt.git.error"
+                      failifexecutionfails="false" failonerror="false">
+                  <arg line="rev-parse --short=12 HEAD"/>
+                </exec>
+                <exec if:set="rt.checkout" executable="git" dir="${basedir}" outputproperty="rt.git.status" errorproperty="rt.git.error2"
+                      failifexecutionfails="false" failonerror="false">
+                  <arg line="status --porcelain --untracked-files=no"/>
+                </exec>
+                <condition property="rt.dirty" value="yes">
+                  <and>
+                    <isset property="rt.git.status"/>
+                    <length string="${rt.git.status}" when="greater" length="0"/>
+                  </and>
+                </condition>
+              </target>
+            </configuration>
+          </execution>
           <execution>
             <id>stored-jar</id>
             <phase>package</phase>
