@@ -334,10 +334,12 @@ public final class Main implements Callable<Integer> {
             err.printf("%s%d lines read in %.1f ms (%.1f MB, %.1f MB/s)%n", prefix, lines, readNanos / 1e6, inputBytes / 1e6,
                     inputBytes / 1e6 / (readNanos / 1e9));
             long buildNanos = renderer.bvhBuildNanos();
+            double sah = renderer.bvhSahCost(); // NaN: no mesh has a tree, and so no build rate either
+            String build = Double.isNaN(sah) ? ""
+                    : String.format("%.2f M triangles/s, SAH cost %.2f; ", renderer.storedTriangleCount() / (buildNanos / 1e3), sah);
             err.printf("%s%d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
-                    + " (%.2f M triangles/s, SAH cost %.2f; scene set-up %.1f ms)%n", prefix, renderer.primitiveCount(),
-                    renderer.storedTriangleCount(), renderer.meshInstanceCount(), renderer.bvhNodeCount(), buildNanos / 1e6,
-                    renderer.storedTriangleCount() / (buildNanos / 1e3), renderer.bvhSahCost(), (renderStart - setUpStart) / 1e6);
+                    + " (%sscene set-up %.1f ms)%n", prefix, renderer.primitiveCount(), renderer.storedTriangleCount(),
+                    renderer.meshInstanceCount(), renderer.bvhNodeCount(), buildNanos / 1e6, build, (renderStart - setUpStart) / 1e6);
             err.printf("%srays: %d primary, %d shadow, %d reflection%n", prefix, r.primary(), r.shadow(), r.reflection());
             err.printf("%srender %.1f ms with %d threads, %.2f M rays/s%n", prefix, renderNanos / 1e6, threads,
                     r.total() / (renderNanos / 1e3));
