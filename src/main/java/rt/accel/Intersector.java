@@ -1,6 +1,5 @@
 package rt.accel;
 
-import rt.accel.SceneGeometry.Mesh;
 
 /**
  * Finds where rays meet a {@link SceneGeometry}: the nearest hit, or whether anything at all

@@ -71,7 +71,7 @@ class BvhSameTreeTest {
         rt.tools.GeneratorsAccess.sphere(text, 300_000);
         Scene s = SceneReader.read(text.toString()).scene();
         Triangles t = s.root().triangles().get(0);
-        assertSameTree(SceneGeometry.Mesh.bounds(s.vertices(), t), t.count());
+        assertSameTree(Mesh.bounds(s.vertices(), t), t.count());
     }
 
     /** Triangle boxes of an OBJ's faces (fans), as a mesh of it would have them. */

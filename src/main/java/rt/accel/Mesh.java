@@ -1,0 +1,142 @@
+package rt.accel;
+
+import java.util.Arrays;
+import rt.scene.Triangles;
+import rt.scene.Vertices;
+
+/**
+ * Triangles of one model under one CMT, ready for the intersection tests: the corner
+ * positions copied into one array of their own, numbered in the order the triangles use
+ * them (with their normals, in an array of their own, read only where a ray hits), and the
+ * triangles in the order of their BVH's leaves (a leaf is a run of them), so that a ray
+ * crossing a leaf reads memory that lies together. Materials and lines stay in the scene
+ * model, reached through {@link #original}.
+ */
+final class Mesh {
+    /**
+     * Meshes of at least this many triangles collect the garbage of their BVH build (the
+     * boxes, 24 bytes per triangle, and a second builder's nodes, about 10) before making
+     * their own arrays, which then take that memory over. Without it a process reading a
+     * million triangles never collects at all (the JVM's initial heap, 1/64 of the
+     * machine's memory, holds it all), so every byte ever allocated stays resident:
+     * 141 bytes per triangle above an empty scene's run instead of 118. The full
+     * collection of what is by then a few large arrays takes about 25 ms; below this
+     * size the garbage is too small to be worth it.
+     */
+    static final int COLLECT_AFTER_BUILD = 1 << 18;
+
+    /** x y z per mesh vertex. */
+    final double[] positions;
+    /**
+     * Per mesh vertex, the scene vertex it is: its normal (the vertex's direction, read only
+     * where a ray hits) stays in the scene's vertices rather than in a copy here.
+     */
+    final int[] sceneVertex;
+    /** Per triangle, the offsets of its three corners in {@link #positions} (3 × mesh vertex). */
+    final int[] corners;
+    final Vertices vertices;
+    final Triangles source;
+    /** The BVH over the triangles in this order, or null (then they keep the input order). */
+    final BvhTree tree;
+    final int count;
+    final double[] box = new double[6]; // in the mesh's own space
+
+    /**
+     * With {@code count >= treeAt} the triangles get a tree. {@code scratch} maps scene
+     * vertices to mesh vertices: all −1 on entry and on return.
+     */
+    Mesh(Vertices v, Triangles t, int treeAt, int[] scratch) {
+        this.vertices = v;
+        this.source = t;
+        this.count = t.count();
+        tree = count >= treeAt ? tree(v, t) : null;
+        if (tree != null && count >= COLLECT_AFTER_BUILD) System.gc();
+        // renumber the vertices in the order the (reordered) triangles first use them
+        corners = new int[3 * count];
+        int[] used = new int[Math.min(3 * count, v.count())];
+        int m = 0;
+        for (int i = 0; i < count; i++) {
+            int src = original(i);
+            for (int k = 0; k < 3; k++) {
+                int sv = t.corner(src, k);
+                if (scratch[sv] < 0) {
+                    scratch[sv] = m;
+                    used[m++] = sv;
+                }
+                corners[3 * i + k] = 3 * scratch[sv];
+            }
+        }
+        positions = new double[3 * m];
+        sceneVertex = m == used.length ? used : Arrays.copyOf(used, m);
+        Arrays.fill(box, 0, 3, Double.POSITIVE_INFINITY);
+        Arrays.fill(box, 3, 6, Double.NEGATIVE_INFINITY);
+        for (int j = 0; j < m; j++) {
+            int sv = used[j];
+            scratch[sv] = -1;
+            for (int k = 0; k < 3; k++) {
+                double x = v.component(sv, k);
+                positions[3 * j + k] = x;
+                box[k] = Math.min(box[k], x);
+                box[3 + k] = Math.max(box[3 + k], x);
+            }
+        }
+    }
+
+    /** The BVH over t's triangles; the boxes it is built from are garbage on return. */
+    private static BvhTree tree(Vertices v, Triangles t) {
+        return BvhTree.build(bounds(v, t), t.count());
+    }
+
+    /** The triangles' boxes, 6 floats each (min x y z, max x y z), rounded outwards; on all cores for a big mesh. */
+    static float[] bounds(Vertices v, Triangles t) {
+        float[] bounds = new float[6 * t.count()];
+        BoundsTask all = new BoundsTask(v, t, bounds, 0, t.count());
+        if (t.count() < BoundsTask.GRAIN) all.compute();
+        else java.util.concurrent.ForkJoinPool.commonPool().invoke(all);
+        return bounds;
+    }
+
+    /** The boxes of triangles from..to−1, halved into tasks down to {@link #GRAIN}. */
+    private static final class BoundsTask extends java.util.concurrent.RecursiveAction {
+        static final int GRAIN = 1 << 15;
+        final Vertices v;
+        final Triangles t;
+        final float[] bounds;
+        final int from, to;
+
+        BoundsTask(Vertices v, Triangles t, float[] bounds, int from, int to) {
+            this.v = v;
+            this.t = t;
+            this.bounds = bounds;
+            this.from = from;
+            this.to = to;
+        }
+
+        @Override
+        protected void compute() {
+            if (to - from > GRAIN) {
+                int mid = (from + to) >>> 1;
+                invokeAll(new BoundsTask(v, t, bounds, from, mid), new BoundsTask(v, t, bounds, mid, to));
+                return;
+            }
+            for (int i = from; i < to; i++) {
+                int a = t.corner(i, 0), b = t.corner(i, 1), c = t.corner(i, 2);
+                for (int k = 0; k < 3; k++) {
+                    double x = v.component(a, k), y = v.component(b, k), z = v.component(c, k);
+                    BvhTree.putBounds(bounds, 6 * i + k, Math.min(x, Math.min(y, z)), Math.max(x, Math.max(y, z)));
+                }
+            }
+        }
+    }
+
+    /** The normal of the mesh vertex at offset {@code at} of {@link #positions} (3 × its index) into out[to..to+2]. */
+    void normal(int at, double[] out, int to) {
+        int sv = sceneVertex[at / 3];
+        out[to] = vertices.component(sv, 3);
+        out[to + 1] = vertices.component(sv, 4);
+        out[to + 2] = vertices.component(sv, 5);
+    }
+
+    /** The index in {@link #source} of triangle i. */
+    int original(int i) { return tree == null ? i : tree.primitives[i]; }
+}
