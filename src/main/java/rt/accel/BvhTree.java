@@ -157,10 +157,12 @@ public final class BvhTree {
      * nodes taken in turn, so that no task copies its nodes into a final array: once all are
      * built, {@link #layOut} moves them within it into depth-first order. (A task that finds
      * it full, which the estimate of 0.32 n nodes makes rare, gets blocks of its own, and the
-     * nodes are then copied into a new array.)
+     * nodes are then copied into a new array.) Blocks of 16 nodes: each task leaves its last
+     * block part-filled, and the array is allocated, so touched, whole; with 64, that slack
+     * was 2 of its 22 bytes per triangle.
      */
     static final class Slab {
-        static final int BLOCK_SHIFT = 6, BLOCK = 1 << BLOCK_SHIFT;
+        static final int BLOCK_SHIFT = 4, BLOCK = 1 << BLOCK_SHIFT;
         final int[] nodes;
         final int capacity;
         private final java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger();

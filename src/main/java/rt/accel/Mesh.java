@@ -14,14 +14,20 @@ import rt.scene.Vertices;
  */
 final class Mesh {
     /**
-     * Meshes of at least this many triangles collect the garbage of their BVH build (the
-     * boxes, 24 bytes per triangle, and a second builder's nodes, about 10) before making
-     * their own arrays, which then take that memory over. Without it a process reading a
-     * million triangles never collects at all (the JVM's initial heap, 1/64 of the
-     * machine's memory, holds it all), so every byte ever allocated stays resident:
-     * 141 bytes per triangle above an empty scene's run instead of 118. The full
-     * collection of what is by then a few large arrays takes about 25 ms; below this
-     * size the garbage is too small to be worth it.
+     * Meshes of at least this many triangles (with a tree) collect the garbage twice: before
+     * the build, and after it, before making their own arrays. RSS is the memory ever
+     * touched, and the heap returns none to the system without a collection, so every array
+     * made after the build would take fresh memory while the build's boxes (24 bytes per
+     * triangle) lie dead; the collection after the build frees them, and the corners and
+     * positions (together about 24 bytes per triangle for a closed mesh) are then made in
+     * the regions they leave. That fits only if the collection does not first compact the
+     * heap's small live objects (the reader's small chunks, the vertex map's scratch) into
+     * those regions, as it compacts into the lowest free ones: hence the collection before
+     * the build, which moves them below where the boxes then go. At 10⁶ triangles: 109
+     * bytes per triangle above an empty scene's run, against 118 with the second collection
+     * alone and 141 with none; at 10⁷, 101 against 110. Each full collection of what is
+     * mostly a few large arrays takes 10–20 ms; below this size the garbage is too small
+     * to be worth it.
      */
     static final int COLLECT_AFTER_BUILD = 1 << 18;
 
@@ -49,29 +55,33 @@ final class Mesh {
         this.vertices = v;
         this.source = t;
         this.count = t.count();
+        // The arrays are made only after the build (see COLLECT_AFTER_BUILD), the two big
+        // ones first, where the boxes were; so the vertices are counted before.
+        int m = countVertices(t, scratch);
+        boolean collect = count >= treeAt && count >= COLLECT_AFTER_BUILD;
+        if (collect) System.gc();
         tree = count >= treeAt ? tree(v, t) : null;
-        if (tree != null && count >= COLLECT_AFTER_BUILD) System.gc();
-        // renumber the vertices in the order the (reordered) triangles first use them
+        if (collect) System.gc();
         corners = new int[3 * count];
-        int[] used = new int[Math.min(3 * count, v.count())];
-        int m = 0;
+        positions = new double[3 * m];
+        sceneVertex = new int[m];
+        // renumber the vertices in the order the (reordered) triangles first use them
+        m = 0;
         for (int i = 0; i < count; i++) {
             int src = original(i);
             for (int k = 0; k < 3; k++) {
                 int sv = t.corner(src, k);
                 if (scratch[sv] < 0) {
                     scratch[sv] = m;
-                    used[m++] = sv;
+                    sceneVertex[m++] = sv;
                 }
                 corners[3 * i + k] = 3 * scratch[sv];
             }
         }
-        positions = new double[3 * m];
-        sceneVertex = m == used.length ? used : Arrays.copyOf(used, m);
         Arrays.fill(box, 0, 3, Double.POSITIVE_INFINITY);
         Arrays.fill(box, 3, 6, Double.NEGATIVE_INFINITY);
         for (int j = 0; j < m; j++) {
-            int sv = used[j];
+            int sv = sceneVertex[j];
             scratch[sv] = -1;
             for (int k = 0; k < 3; k++) {
                 double x = v.component(sv, k);
@@ -80,6 +90,24 @@ final class Mesh {
                 box[3 + k] = Math.max(box[3 + k], x);
             }
         }
+    }
+
+    /**
+     * The scene vertices t's triangles use, each counted once; marks them −2 in scratch
+     * (which the renumbering then treats as unnumbered, as −1, and leaves −1).
+     */
+    private static int countVertices(Triangles t, int[] scratch) {
+        int m = 0;
+        for (int i = 0; i < t.count(); i++) {
+            for (int k = 0; k < 3; k++) {
+                int sv = t.corner(i, k);
+                if (scratch[sv] == -1) {
+                    scratch[sv] = -2;
+                    m++;
+                }
+            }
+        }
+        return m;
     }
 
     /** The BVH over t's triangles; the boxes it is built from are garbage on return. */
