@@ -568,26 +568,58 @@ public final class BvhTree {
         // The two passes over a node's boxes are methods of their own, so the JIT compiles
         // them early (they are called once per node) rather than only by on-stack replacement.
 
+        /**
+         * Bins every {@code stride}-th box of order[from, to) (with stride 1 keeping each box's
+         * bin for the partition that follows). Neighbouring boxes mostly fall in the same bin,
+         * so the bin being grown is held in locals while they do, and written back when the
+         * bin changes: growing it in the arrays made each box wait for the last one's stores.
+         * The bounds are grown by the same operations in the same order, so they are the same
+         * floats.
+         */
         void binAll(int from, int to, int stride, int ax, float lo, double scale) {
-            final float[] bd = bounds;
-            if (stride == 1) { // every box: keep its bin for the partition that follows
-                final byte[] bins = task.bins;
-                for (int i = from; i < to; i++) {
-                    int p = 6 * i;
-                    int k = bin(bd[p + ax] + bd[p + 3 + ax], lo, scale);
-                    bins[i] = (byte) k;
-                    binCount[k]++;
-                    grow(binBox, 6 * k, bd, p);
-                    growCentroid(binCentroids, 6 * k, bd, p);
-                }
-                return;
-            }
+            final float[] bd = bounds, bb = binBox, bc = binCentroids;
+            final byte[] bins = stride == 1 ? task.bins : null;
+            int cur = -1, count = 0;
+            float b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0, c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0, c5 = 0;
             for (int i = from; i < to; i += stride) {
                 int p = 6 * i;
                 int k = bin(bd[p + ax] + bd[p + 3 + ax], lo, scale);
-                binCount[k]++;
-                grow(binBox, 6 * k, bd, p);
-                growCentroid(binCentroids, 6 * k, bd, p);
+                if (bins != null) bins[i] = (byte) k;
+                if (k != cur) {
+                    if (cur >= 0) {
+                        int o = 6 * cur;
+                        binCount[cur] = count;
+                        bb[o] = b0; bb[o + 1] = b1; bb[o + 2] = b2; bb[o + 3] = b3; bb[o + 4] = b4; bb[o + 5] = b5;
+                        bc[o] = c0; bc[o + 1] = c1; bc[o + 2] = c2; bc[o + 3] = c3; bc[o + 4] = c4; bc[o + 5] = c5;
+                    }
+                    cur = k;
+                    int o = 6 * k;
+                    count = binCount[k];
+                    b0 = bb[o]; b1 = bb[o + 1]; b2 = bb[o + 2]; b3 = bb[o + 3]; b4 = bb[o + 4]; b5 = bb[o + 5];
+                    c0 = bc[o]; c1 = bc[o + 1]; c2 = bc[o + 2]; c3 = bc[o + 3]; c4 = bc[o + 4]; c5 = bc[o + 5];
+                }
+                count++;
+                // grow and growCentroid, inlined on the locals
+                float l0 = bd[p], l1 = bd[p + 1], l2 = bd[p + 2], h0 = bd[p + 3], h1 = bd[p + 4], h2 = bd[p + 5];
+                b0 = l0 < b0 ? l0 : b0;
+                b1 = l1 < b1 ? l1 : b1;
+                b2 = l2 < b2 ? l2 : b2;
+                b3 = h0 > b3 ? h0 : b3;
+                b4 = h1 > b4 ? h1 : b4;
+                b5 = h2 > b5 ? h2 : b5;
+                float m0 = l0 + h0, m1 = l1 + h1, m2 = l2 + h2;
+                c0 = m0 < c0 ? m0 : c0;
+                c1 = m1 < c1 ? m1 : c1;
+                c2 = m2 < c2 ? m2 : c2;
+                c3 = m0 > c3 ? m0 : c3;
+                c4 = m1 > c4 ? m1 : c4;
+                c5 = m2 > c5 ? m2 : c5;
+            }
+            if (cur >= 0) {
+                int o = 6 * cur;
+                binCount[cur] = count;
+                bb[o] = b0; bb[o + 1] = b1; bb[o + 2] = b2; bb[o + 3] = b3; bb[o + 4] = b4; bb[o + 5] = b5;
+                bc[o] = c0; bc[o + 1] = c1; bc[o + 2] = c2; bc[o + 3] = c3; bc[o + 4] = c4; bc[o + 5] = c5;
             }
         }
 
