@@ -23,11 +23,11 @@ final class Mesh {
      * the regions they leave. That fits only if the collection does not first compact the
      * heap's small live objects (the reader's small chunks, the vertex map's scratch) into
      * those regions, as it compacts into the lowest free ones: hence the collection before
-     * the build, which moves them below where the boxes then go. At 10⁶ triangles: 109
-     * bytes per triangle above an empty scene's run, against 118 with the second collection
-     * alone and 141 with none; at 10⁷, 101 against 110. Each full collection of what is
-     * mostly a few large arrays takes 10–20 ms; below this size the garbage is too small
-     * to be worth it.
+     * the build, which moves them below where the boxes then go. Peak RSS above an empty
+     * scene's run, at 10⁶ triangles: 107–109 bytes per triangle, against 118 with the second
+     * collection alone and 141 with none; at 10⁷, 101–102 against 112. Each full
+     * collection of what is mostly a few large arrays takes 10–20 ms; below this size the
+     * garbage is too small to be worth it.
      */
     static final int COLLECT_AFTER_BUILD = 1 << 18;
 
