@@ -2,7 +2,8 @@ package rt.accel;
 
 /**
  * The bounding volume hierarchies of a {@link SceneGeometry}: a {@link BvhTree} per mesh, in
- * the mesh's own space, and one over the top-level primitives (spheres and mesh instances).
+ * the mesh's own space, one over the world's primitives (spheres, mesh instances and child
+ * instances), and one per nested level in its space.
  * A null tree means that level is searched linearly ({@link Intersector#accelerate} leaves
  * levels below {@link Intersector#BVH_THRESHOLD} primitives without one). Immutable, shared
  * by all threads.
@@ -10,10 +11,13 @@ package rt.accel;
 public final class Bvh {
     final BvhTree top;
     final BvhTree[] meshes;
+    /** Per nested level (by its id; null at 0, the world's is {@link #top}): the tree over its primitives, or null. */
+    final BvhTree[] levels;
 
-    Bvh(BvhTree top, BvhTree[] meshes) {
+    Bvh(BvhTree top, BvhTree[] meshes, BvhTree[] levels) {
         this.top = top;
         this.meshes = meshes;
+        this.levels = levels;
     }
 
     /** Trees for every level that has a primitive, whatever its size (tests, benchmarks). */
@@ -38,6 +42,7 @@ public final class Bvh {
     public int nodeCount() {
         int n = top == null ? 0 : top.nodeCount;
         for (BvhTree b : meshes) if (b != null) n += b.nodeCount;
+        for (BvhTree b : levels) if (b != null) n += b.nodeCount;
         return n;
     }
 }

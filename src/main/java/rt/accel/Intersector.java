@@ -7,10 +7,11 @@ package rt.accel;
  * thread has its own, sharing the immutable geometry and its {@link Bvh}.
  *
  * <p>Rays are o + t·d with any non-zero d (not necessarily unit); hits count for t strictly
- * inside (tMin, tMax). Planes are unbounded and are tested outside the BVHs. The top level
- * (spheres and mesh instances) and each mesh are searched through their BVH, or linearly
- * when small. A ray enters a transformed instance as M⁻¹o + t·M⁻¹d, so t means the same
- * in every space.
+ * inside (tMin, tMax). Planes are unbounded and are tested outside the BVHs. Each level
+ * (the world, and every nested level: spheres, mesh instances and child instances) and each
+ * mesh are searched through their BVH, or linearly when small. A ray enters a transformed
+ * instance as M⁻¹o + t·M⁻¹d, so t means the same in every space; it enters a child instance
+ * the same way, and the level's search runs on the stack above its parent's.
  */
 public final class Intersector {
     /**
@@ -21,12 +22,33 @@ public final class Intersector {
     /** Widens box exits by 2γ₃ so rounding never culls a box the ray touches (pbrt-v4 §6.8). */
     private static final double BOX_ROBUST = 1 + 2 * (3 * 0x1p-53) / (1 - 3 * 0x1p-53);
 
-    private final SceneGeometry g;
-    private final BvhTree top;
+    /** The level being searched and its tree: the world, or a nested level while the ray is in it. */
+    private SceneGeometry g;
+    private BvhTree top;
+    private final SceneGeometry world;
+    private final BvhTree worldTop;
+    /** The nested levels' trees, by level id. */
+    private final BvhTree[] levelTop;
     private final BvhTree[] meshBvh;
     // the traversal stack: deferred children, as node or first primitive, primitive count (0: an interior node) and entry distance
-    private final int[] stackNode = new int[4 * BvhTree.MAX_DEPTH + 16], stackCount = new int[4 * BvhTree.MAX_DEPTH + 16];
-    private final double[] stackEntry = new double[4 * BvhTree.MAX_DEPTH + 16];
+    private final int[] stackNode, stackCount;
+    private final double[] stackEntry;
+    // the nested levels the ray is in: how many, the child instance taken at each, and the ray of the level above each
+    private int depth;
+    private final int[] path;
+    private final double[] savedRay;
+    private final int[] savedSetUp;
+    private final SceneGeometry[] savedLevel;
+    private static final int SAVED = 16;
+    /** Per level the ray is in, the child instances of a small level still to enter, by entry distance. */
+    private final double[] candidateEntry;
+    private final int[] candidateChild;
+    /**
+     * Nested levels of at most this many primitives have no tree: their children are entered
+     * nearest first ({@link #nearestInSmallLevel}), tested against balls, which need none of
+     * the box tests' set-up (three divisions per level entered).
+     */
+    static final int LINEAR_LEVEL = 16;
 
     // the current ray and its precomputed forms, each made when first needed: the slab tests'
     // reciprocals and near-child signs (boxReady), the watertight test's shear (shearReady)
@@ -50,9 +72,21 @@ public final class Intersector {
     private Hit out;
 
     public Intersector(SceneGeometry g, Bvh acc) {
-        this.g = g;
-        this.top = acc == null ? null : acc.top;
+        this.g = world = g;
+        this.top = worldTop = acc == null ? null : acc.top;
+        this.levelTop = acc == null ? new BvhTree[g.levelCount() + 1] : acc.levels;
         this.meshBvh = acc == null ? new BvhTree[g.meshes.length] : acc.meshes;
+        int h = g.levelHeight();
+        int stack = 4 * BvhTree.MAX_DEPTH + 16 + h * (2 * BvhTree.MAX_DEPTH + 8);
+        stackNode = new int[stack];
+        stackCount = new int[stack];
+        stackEntry = new double[stack];
+        path = new int[h];
+        savedRay = new double[SAVED * h];
+        savedSetUp = new int[6 * h];
+        savedLevel = new SceneGeometry[h];
+        candidateEntry = new double[LINEAR_LEVEL * (h + 1)];
+        candidateChild = new int[LINEAR_LEVEL * (h + 1)];
     }
 
     /** The BVHs to use for {@code g}: a tree for each level with at least {@link #BVH_THRESHOLD} primitives. */
@@ -65,14 +99,18 @@ public final class Intersector {
             Mesh m = g.meshes[i];
             if (m.count >= threshold) meshes[i] = m.tree; // made with the mesh, which is in its leaves' order
         }
-        BvhTree top = null;
+        BvhTree[] levels = new BvhTree[g.levelCount() + 1];
+        for (int id = 1; id < levels.length; id++) levels[id] = levelTree(g.levels[id], Math.max(threshold, LINEAR_LEVEL + 1));
+        return new Bvh(levelTree(g, threshold), meshes, levels);
+    }
+
+    /** The tree over a level's bounded primitives, or null below {@code threshold} of them. */
+    private static BvhTree levelTree(SceneGeometry g, int threshold) {
         int n = g.boundedCount();
-        if (n >= threshold) {
-            float[] bounds = new float[6 * n];
-            for (int i = 0; i < n; i++) g.bounds(i, bounds, 6 * i);
-            top = BvhTree.build(bounds, n);
-        }
-        return new Bvh(top, meshes);
+        if (n < threshold) return null;
+        float[] bounds = new float[6 * n];
+        for (int i = 0; i < n; i++) g.bounds(i, bounds, 6 * i);
+        return BvhTree.build(bounds, n);
     }
 
     /** Makes (o, d) the current ray with all its set-up made; package-private for the micro-benchmarks of the single tests. */
@@ -161,6 +199,132 @@ public final class Intersector {
     }
 
     /**
+     * Takes the ray into child instance c of the current level: keeps the ray and its set-up
+     * as they are for {@link #leaveLevel}, and makes the child's level the current one.
+     */
+    private void enterLevel(int c) {
+
+        SceneGeometry parent = g;
+        final double[] s = savedRay;
+        int o = SAVED * depth;
+        s[o] = ox; s[o + 1] = oy; s[o + 2] = oz; s[o + 3] = dx; s[o + 4] = dy; s[o + 5] = dz; s[o + 6] = dd;
+        s[o + 7] = ix; s[o + 8] = iy; s[o + 9] = iz; s[o + 10] = okx; s[o + 11] = oky; s[o + 12] = okz;
+        s[o + 13] = shx; s[o + 14] = shy; s[o + 15] = shz;
+        final int[] u = savedSetUp;
+        int q = 6 * depth;
+        u[q] = nearSigns; u[q + 1] = kx; u[q + 2] = ky; u[q + 3] = kz;
+        u[q + 4] = (boxReady ? 1 : 0) | (shearReady ? 2 : 0);
+        savedLevel[depth] = parent;
+        path[depth++] = c;
+        if (!parent.childIdentity[c]) {
+            final double[] w = parent.parentToChild;
+            int k = 12 * c;
+            begin(w[k] * ox + w[k + 1] * oy + w[k + 2] * oz + w[k + 3],
+                    w[k + 4] * ox + w[k + 5] * oy + w[k + 6] * oz + w[k + 7],
+                    w[k + 8] * ox + w[k + 9] * oy + w[k + 10] * oz + w[k + 11],
+                    w[k] * dx + w[k + 1] * dy + w[k + 2] * dz,
+                    w[k + 4] * dx + w[k + 5] * dy + w[k + 6] * dz,
+                    w[k + 8] * dx + w[k + 9] * dy + w[k + 10] * dz);
+        }
+        g = parent.childLevel[c];
+        top = levelTop[g.levelId];
+    }
+
+    /**
+     * Whether the ray may pass through child instance c's ball within (tMin, tMax): false
+     * only where it clearly does not. With f = o − centre, the ray meets the ball where
+     * dd·t² + 2(f·d)t + (f·f − r²) = 0; the discriminant is taken as dd·r² − ‖f × d‖²
+     * (no cancellation between two large terms), with margins of 1e-9 far above its rounding.
+     */
+    private boolean meetsChildBall(int c, double tMin, double tMax) { return childBallEntry(c, tMin, tMax) <= tMax; }
+
+    /**
+     * Where the ray enters child c's ball, at least tMin; NaN where it clearly misses it in
+     * (tMin, tMax) (NaN, not +∞, which an unbounded search's tMax would let through).
+     */
+    private double childBallEntry(int c, double tMin, double tMax) {
+        final double[] b = g.childBall;
+        double fx = ox - b[4 * c], fy = oy - b[4 * c + 1], fz = oz - b[4 * c + 2], r2 = b[4 * c + 3];
+        double cx = fy * dz - fz * dy, cy = fz * dx - fx * dz, cz = fx * dy - fy * dx;
+        double disc = dd * r2 - (cx * cx + cy * cy + cz * cz);
+        if (disc < -1e-9 * dd * r2) return Double.NaN; // the line passes outside the ball
+        double fd = fx * dx + fy * dy + fz * dz, root = Math.sqrt(Math.max(disc, 0));
+        double slack = 1e-9 * (Math.abs(fd) + root) + 1e-9 * Math.sqrt(dd * r2);
+        // the ball spans t in [(−fd − root)/dd, (−fd + root)/dd]
+        if (!(-fd + root + slack >= tMin * dd && -fd - root - slack <= tMax * dd)) return Double.NaN;
+        return Math.max(tMin, (-fd - root - slack) / dd);
+    }
+
+    /**
+     * The nearest search over a level without a tree that places at most {@link #LINEAR_LEVEL}
+     * child instances: its spheres and meshes, then the children whose balls the ray meets,
+     * nearest entry first, each skipped once the nearest hit lies before its ball. A nested
+     * level is mostly a few copies of the level below, overlapping: entering the nearest copy
+     * first finds the hit that lets the others be skipped, so fewer rays go down the levels.
+     */
+    private void nearestInSmallLevel(double tMin, int base) {
+        final SceneGeometry lv = g;
+        final int children = lv.childCount, first = lv.sphereCount + lv.instanceCount;
+        for (int i = 0; i < first; i++) nearestPrimitive(i, tMin, base);
+        final double[] entry = candidateEntry;
+        final int[] child = candidateChild;
+        final int at = LINEAR_LEVEL * depth;
+        int n = 0;
+        final double[] b = lv.childBall;
+        final double ox = this.ox, oy = this.oy, oz = this.oz, dx = this.dx, dy = this.dy, dz = this.dz, dd = this.dd;
+        for (int c = 0; c < children; c++) {
+            // childBallEntry written out (this loop is most of a deep nested scene's work)
+            double fx = ox - b[4 * c], fy = oy - b[4 * c + 1], fz = oz - b[4 * c + 2], r2 = b[4 * c + 3];
+            double cx = fy * dz - fz * dy, cy = fz * dx - fx * dz, cz = fx * dy - fy * dx;
+            double ddr2 = dd * r2, disc = ddr2 - (cx * cx + cy * cy + cz * cz);
+            if (disc < -1e-9 * ddr2) continue;
+            double fd = fx * dx + fy * dy + fz * dz, root = Math.sqrt(Math.max(disc, 0));
+            double slack = 1e-9 * (Math.abs(fd) + root) + 1e-9 * Math.sqrt(ddr2);
+            if (!(-fd + root + slack >= tMin * dd && -fd - root - slack <= best * dd)) continue;
+            double e = Math.max(tMin, (-fd - root - slack) / dd);
+            int k = at + n++;
+            for (; k > at && entry[k - 1] > e; k--) { // insertion sort: a few candidates
+                entry[k] = entry[k - 1];
+                child[k] = child[k - 1];
+            }
+            entry[k] = e;
+            child[k] = c;
+        }
+        for (int k = at, end = at + n; k < end && entry[k] <= best; k++) {
+            enterLevel(child[k]);
+            nearestInLevel(tMin, base);
+            leaveLevel();
+        }
+    }
+
+    /** Back to the level above, with its ray as it was. */
+    private void leaveLevel() {
+        depth--;
+        final double[] s = savedRay;
+        int o = SAVED * depth;
+        ox = s[o]; oy = s[o + 1]; oz = s[o + 2]; dx = s[o + 3]; dy = s[o + 4]; dz = s[o + 5]; dd = s[o + 6];
+        ix = s[o + 7]; iy = s[o + 8]; iz = s[o + 9]; okx = s[o + 10]; oky = s[o + 11]; okz = s[o + 12];
+        shx = s[o + 13]; shy = s[o + 14]; shz = s[o + 15];
+        final int[] u = savedSetUp;
+        int q = 6 * depth;
+        nearSigns = u[q]; kx = u[q + 1]; ky = u[q + 2]; kz = u[q + 3];
+        boxReady = (u[q + 4] & 1) != 0;
+        shearReady = (u[q + 4] & 2) != 0;
+        g = savedLevel[depth];
+        top = depth == 0 ? worldTop : levelTop[g.levelId];
+    }
+
+    /** Records where a hit just found lies: its depth and, below the world, the path and level. */
+    private void recordLevel() {
+        out.depth = depth;
+        if (depth > 0) {
+            if (out.path.length < depth) out.path = new int[path.length];
+            System.arraycopy(path, 0, out.path, 0, depth);
+            out.level = g;
+        }
+    }
+
+    /**
      * From now on, queries skip sphere {@code i} (−1: none). For rays that leave the outside
      * of sphere i, which cannot meet it again at t > 0 (a convex surface), so testing it is
      * wasted work.
@@ -174,15 +338,7 @@ public final class Intersector {
         best = tMax;
         found = false;
         out = hit;
-        if (top == null) {
-            for (int i = 0, n = g.boundedCount(); i < n; i++) nearestPrimitive(i, tMin, 0);
-        } else if (top.nodeCount > 0 && rootEntry(top, tMin, best) <= best) {
-            if (top.rootCount > 0) {
-                nearestInTopLeaf(0, top.rootCount, tMin, 0);
-            } else {
-                nearestInTop(tMin);
-            }
-        }
+        nearestInLevel(tMin, 0);
         for (int i = 0; i < g.planeCount; i++) {
             double t = plane(i, tMin, best);
             if (t < best) {
@@ -190,11 +346,31 @@ public final class Intersector {
                 hit.t = t;
                 hit.kind = Hit.PLANE;
                 hit.index = i;
+                hit.depth = 0;
                 found = true;
             }
         }
         out = null;
+        if (found && hit.depth > 0) world.completeNested(hit);
         return found;
+    }
+
+    /** The nearest search over the current level (the world or a nested one), its stack above {@code base}. */
+    private void nearestInLevel(double tMin, int base) {
+        final BvhTree b = top;
+        if (b == null) {
+            if (g.childCount > 0 && g.childCount <= LINEAR_LEVEL) {
+                nearestInSmallLevel(tMin, base);
+                return;
+            }
+            for (int i = 0, n = g.boundedCount(); i < n; i++) nearestPrimitive(i, tMin, base);
+        } else if (b.nodeCount > 0 && rootEntry(b, tMin, best) <= best) {
+            if (b.rootCount > 0) {
+                nearestInTopLeaf(0, b.rootCount, tMin, base);
+            } else {
+                nearestInTop(tMin, base);
+            }
+        }
     }
 
     // The nearest searches below visit the leaves in the order of a depth-first walk that
@@ -204,10 +380,10 @@ public final class Intersector {
     // distance on the stack and is skipped when popped if the nearest hit has come closer.
     // Which hit wins between equal t is decided by that order alone.
 
-    private void nearestInTop(double tMin) {
+    private void nearestInTop(double tMin, int base) {
         final BvhTree b = top;
         final int[] n = b.nodes;
-        int sp = 0, node = 0;
+        int sp = base, node = 0;
         while (true) {
             int o = node << 4;
             int info = n[o + 14];
@@ -230,7 +406,7 @@ public final class Intersector {
                 }
             }
             while (next < 0) {
-                if (sp == 0) return;
+                if (sp == base) return;
                 sp--;
                 if (!(stackEntry[sp] <= best)) continue;
                 if (stackCount[sp] > 0) nearestInTopLeaf(stackNode[sp], stackCount[sp], tMin, sp);
@@ -252,7 +428,7 @@ public final class Intersector {
 
     private void nearestPrimitive(int p, double tMin, int sp) {
         if (p < g.sphereCount) {
-            if (p == ignoredSphere) return;
+            if (p == ignoredSphere && depth == 0) return;
             double t = sphere(p, tMin, best);
             if (t < best) {
                 best = t;
@@ -261,9 +437,14 @@ public final class Intersector {
                 out.index = p;
                 out.inside = farRoot;
                 found = true;
+                recordLevel();
             }
-        } else {
-            nearestInInstance(p - g.sphereCount, tMin, sp);
+        } else if ((p -= g.sphereCount) < g.instanceCount) {
+            nearestInInstance(p, tMin, sp);
+        } else if (meetsChildBall(p -= g.instanceCount, tMin, best)) {
+            enterLevel(p);
+            nearestInLevel(tMin, sp);
+            leaveLevel();
         }
     }
 
@@ -336,6 +517,7 @@ public final class Intersector {
             out.wb = ub;
             out.wc = uc;
             found = true;
+            recordLevel();
         }
     }
 
@@ -344,21 +526,21 @@ public final class Intersector {
             double tMin, double tMax) {
         begin(ox, oy, oz, dx, dy, dz);
         for (int i = 0; i < g.planeCount; i++) if (plane(i, tMin, tMax) < tMax) return true;
-        return search(tMin, tMax);
+        return search(tMin, tMax, 0);
     }
 
-    /** The search for any occluder of the current ray in (tMin, tMax), planes aside. */
-    private boolean search(double tMin, double tMax) {
+    /** The search for any occluder of the current ray in (tMin, tMax) in the current level, planes aside, its stack above base. */
+    private boolean search(double tMin, double tMax, int base) {
         if (top == null) {
-            for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, 0)) return true;
+            for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, base)) return true;
             return false;
         }
         if (top.nodeCount == 0 || tMax < Double.POSITIVE_INFINITY && segmentMisses(top.rootBox, tMin, tMax)
                 || !(rootEntry(top, tMin, tMax) <= tMax)) return false;
-        if (top.rootCount > 0) return occludedInTopLeaf(0, top.rootCount, tMin, tMax, 0);
+        if (top.rootCount > 0) return occludedInTopLeaf(0, top.rootCount, tMin, tMax, base);
         // any hit will do, so no order: the left child first
         final int[] n = top.nodes;
-        int sp = 0, node = 0;
+        int sp = base, node = 0;
         while (true) {
             int o = node << 4;
             int next = -1;
@@ -374,7 +556,7 @@ public final class Intersector {
                 else if (occludedInTopLeaf(ref, count, tMin, tMax, sp)) return true;
             }
             while (next < 0) {
-                if (sp == 0) return false;
+                if (sp == base) return false;
                 sp--;
                 if (stackCount[sp] == 0) next = stackNode[sp];
                 else if (occludedInTopLeaf(stackNode[sp], stackCount[sp], tMin, tMax, sp)) return true;
@@ -389,8 +571,16 @@ public final class Intersector {
     }
 
     private boolean occludedBy(int p, double tMin, double tMax, int sp) {
-        if (p < g.sphereCount) return p != ignoredSphere && sphere(p, tMin, tMax) < tMax;
+        if (p < g.sphereCount) return (p != ignoredSphere || depth != 0) && sphere(p, tMin, tMax) < tMax;
         int inst = p - g.sphereCount;
+        if (inst >= g.instanceCount) {
+            int c = inst - g.instanceCount;
+            if (!meetsChildBall(c, tMin, tMax)) return false;
+            enterLevel(c);
+            boolean hit = search(tMin, tMax, sp);
+            leaveLevel();
+            return hit;
+        }
         boolean moved = !g.instanceIdentity[inst];
         if (moved) enterInstance(inst);
         boolean hit = occludedInMesh(g.instanceMesh[inst], tMin, tMax, sp);

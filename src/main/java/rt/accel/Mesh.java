@@ -40,6 +40,8 @@ final class Mesh {
     final BvhTree tree;
     final int count;
     final double[] box = new double[6]; // in the mesh's own space
+    /** A ball holding the mesh, in its own space: the box's centre and the farthest vertex's distance (x y z, r). */
+    final double[] ball = new double[4];
 
     /**
      * With {@code count >= treeAt} the triangles get a tree. {@code scratch} maps scene
@@ -80,6 +82,15 @@ final class Mesh {
                 box[3 + k] = Math.max(box[3 + k], x);
             }
         }
+        double cx = 0.5 * (box[0] + box[3]), cy = 0.5 * (box[1] + box[4]), cz = 0.5 * (box[2] + box[5]), r2 = 0;
+        for (int j = 0; j < m; j++) {
+            double ex = positions[3 * j] - cx, ey = positions[3 * j + 1] - cy, ez = positions[3 * j + 2] - cz;
+            r2 = Math.max(r2, ex * ex + ey * ey + ez * ez);
+        }
+        ball[0] = cx;
+        ball[1] = cy;
+        ball[2] = cz;
+        ball[3] = Math.sqrt(r2) * (1 + 1e-9);
     }
 
     /** The BVH over t's triangles; the boxes it is built from are garbage on return. */

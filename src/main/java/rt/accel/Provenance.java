@@ -47,11 +47,30 @@ public final class Provenance {
     final List<Sphere> spheres = new ArrayList<>();
     final List<Plane> planes = new ArrayList<>();
     final List<Chain> sphereChains = new ArrayList<>(), planeChains = new ArrayList<>(), instanceChains = new ArrayList<>();
+    /** Per child instance of this level: the instances from the level's root to it, the child's own io line first. */
+    final List<Chain> childChains = new ArrayList<>();
     SceneGeometry geometry; // set once built
 
     Provenance(List<Material> sceneMaterials) { this.sceneMaterials = sceneMaterials; }
 
-    /** The source of the primitive a hit names: {@link Hit#kind}, {@link Hit#index}, {@link Hit#instance}. */
+    /**
+     * The source of the primitive a hit names, in whatever level it lies: the instances that
+     * placed it are those of the path's child instances, level by level, then the level's own.
+     */
+    public Source of(Hit h) {
+        if (h.depth == 0) return of(h.kind, h.index, h.instance);
+        List<Placed> chain = new ArrayList<>();
+        SceneGeometry g = geometry;
+        for (int k = 0; k < h.depth; k++) {
+            chain.addAll(Chain.list(g.provenance().childChains.get(h.path[k])));
+            g = g.childLevel[h.path[k]];
+        }
+        Source s = g.provenance().of(h.kind, h.index, h.instance);
+        chain.addAll(s.placedBy());
+        return new Source(s.type(), s.line(), s.material(), List.copyOf(chain));
+    }
+
+    /** The source of the world's primitive: {@link Hit#kind}, {@link Hit#index}, {@link Hit#instance}. */
     public Source of(int kind, int index, int instance) {
         return switch (kind) {
             case Hit.SPHERE -> surface("ss", spheres.get(index), sphereChains.get(index));

@@ -37,11 +37,32 @@ import rt.scene.Vertices;
  *       as they are), then those of spheres and planes.
  * </ul>
  *
- * Models that are hidden and never instanced are never visited. The arrays are public or
- * package-private for the hot loops that read them; nothing may write to them.
+ * <p><b>Levels.</b> A scene that places few copies (at most {@link #FLATTEN_ALL}, counting
+ * every instance's) is one level, the world, as above. In a bigger one, models instanced
+ * inside models ({@code io} in a definition) are not copied out: a model placing more than
+ * {@link #FLATTEN_SMALL} copies becomes a <em>level</em> of its own, a {@code SceneGeometry}
+ * in the model's space with its spheres, mesh instances and <em>child instances</em> (a
+ * nested level and the transform from its space to this one), made once however often it
+ * is placed, as Embree's and OptiX's multi-level instancing keep instances of instances.
+ * Memory and build time then grow with the models and {@code io} lines, not with the
+ * copies: 24 models each placing ten of the one before are 24 small levels, not 10²⁴
+ * spheres. Smaller models are copied into the level that places them, as the world's
+ * always were. Planes, which no box bounds, are always copied into the world.
+ *
+ * <p>Models that place nothing, and hidden models never instanced, are never visited. The
+ * arrays are public or package-private for the hot loops that read them; nothing may write
+ * to them.
  */
 public final class SceneGeometry {
     public static final int MATERIAL_STRIDE = 10;
+    /**
+     * A scene placing at most this many copies of spheres, planes and meshes is flattened
+     * into the world level, as every scene was before levels existed: its pictures are those
+     * of the flattening, bit for bit.
+     */
+    public static final long FLATTEN_ALL = 1 << 16;
+    /** In a bigger scene, a model placing at most this many copies is copied into the level that places it. */
+    public static final long FLATTEN_SMALL = 64;
 
     public final double[] sphereToUnit;
     /**
@@ -56,21 +77,54 @@ public final class SceneGeometry {
     public final int[] planeMaterial;
     final int planeCount;
 
+    /** The material table (the world's; null in a nested level, whose indices are the world's). */
     public final double[] materials;
 
+    /** Every mesh of the scene (the same array in every level). */
     final Mesh[] meshes;
     final int instanceCount;
     final int[] instanceMesh;
-    /** Per instance: mesh → world (12) and world → mesh (12); identity instances skip the ray transform. */
+    /** Per instance: mesh → this level (12) and this level → mesh (12); identity instances skip the ray transform. */
     final double[] instanceToWorld, worldToInstance;
     final boolean[] instanceIdentity;
-    private final long triangleCount;
+
+    /** Per child instance: the nested level it places. */
+    final SceneGeometry[] childLevel;
+    final int childCount;
+    /** Per child instance: its level's space → this level's space (12) and the inverse (12). */
+    final double[] childToParent, parentToChild;
+    final boolean[] childIdentity;
+    /**
+     * Per child instance: a ball holding it, in this level's space (centre x y z, r²). A ray
+     * is taken into the child only if it passes through the ball: a ball's outline is a
+     * disc, a box's up to √3 times wider, and the rays a level does not stop, which pass
+     * between copies, multiply level after level by what the bounds let through.
+     */
+    final double[] childBall;
+    /** 0 for the world; nested levels are numbered from 1 (the index of their tree in {@link Bvh}). */
+    final int levelId;
+    /** The world's: every level by {@link #levelId}, the world at 0; null in a nested level. */
+    final SceneGeometry[] levels;
+    /** How many nested levels a ray can enter below this one, one inside the other (0: none). */
+    final int levelHeight;
+    /** A nested level's: the box of its bounded primitives in its own space (min x y z, max x y z). */
+    final double[] levelBox;
+    /**
+     * A nested level's: a ball holding its bounded primitives, in its own space (centre x y z,
+     * radius). A box turned and boxed again grows by up to √3 on each axis, level after level;
+     * a ball turned stays the same ball, so a child instance's bounds are its level's box
+     * image cut down to the box of its ball's image.
+     */
+    final double[] levelBall;
+
+    /** Copies placed by this level and every level below it, counting every instance (saturating at Long.MAX_VALUE). */
+    private final long placedSpheres, placedTriangles, placedMeshInstances, placedChildren;
     /** Where each primitive came from, or null (the renderer's geometry records none). */
     private final Provenance provenance;
     /** Time this took to make, the meshes' BVHs included. */
     final long buildNanos;
 
-    private SceneGeometry(Builder b, long nanos) {
+    private SceneGeometry(Builder b, Mesh[] meshes, double[] materials, SceneGeometry[] levels, long nanos) {
         buildNanos = nanos;
         sphereToUnit = Arrays.copyOf(b.sph, b.nSph * 12);
         sphereBall = new double[4 * b.nSph];
@@ -80,36 +134,169 @@ public final class SceneGeometry {
         planes = Arrays.copyOf(b.pln, b.nPln * 6);
         planeMaterial = Arrays.copyOf(b.plnMat, b.nPln);
         planeCount = b.nPln;
-        materials = Arrays.copyOf(b.mat, b.nMat * MATERIAL_STRIDE);
-        meshes = b.meshList.toArray(new Mesh[0]);
+        this.materials = materials;
+        this.meshes = meshes;
         instanceCount = b.nInst;
         instanceMesh = Arrays.copyOf(b.instMesh, b.nInst);
         instanceToWorld = Arrays.copyOf(b.instToWorld, 12 * b.nInst);
         worldToInstance = Arrays.copyOf(b.worldToInst, 12 * b.nInst);
         instanceIdentity = Arrays.copyOf(b.instIdentity, b.nInst);
+        childCount = b.nChild;
+        childLevel = new SceneGeometry[childCount];
+        for (int k = 0; k < childCount; k++) childLevel[k] = levels[b.childLevel[k]]; // made before this (post-order)
+        childToParent = Arrays.copyOf(b.childToParent, 12 * childCount);
+        parentToChild = Arrays.copyOf(b.parentToChild, 12 * childCount);
+        childIdentity = Arrays.copyOf(b.childIdentity, childCount);
+        levelId = b.id;
+        this.levels = levelId == 0 ? levels : null;
+        if (levelId == 0) levels[0] = this;
         long t = 0;
         for (int i = 0; i < instanceCount; i++) t += meshes[instanceMesh[i]].count;
-        triangleCount = t;
+        long spheres = sphereCount, instances = instanceCount, children = childCount;
+        int height = 0;
+        for (SceneGeometry c : childLevel) {
+            spheres = saturated(spheres, c.placedSpheres);
+            t = saturated(t, c.placedTriangles);
+            instances = saturated(instances, c.placedMeshInstances);
+            children = saturated(children, c.placedChildren);
+            height = Math.max(height, c.levelHeight + 1);
+        }
+        placedSpheres = spheres;
+        placedTriangles = t;
+        placedMeshInstances = instances;
+        placedChildren = children;
+        levelHeight = height;
+        levelBox = levelId == 0 ? null : box();
+        levelBall = levelId == 0 ? null : ball();
+
+        childBall = new double[4 * childCount];
+        double[] ball = new double[4];
+        for (int c = 0; c < childCount; c++) {
+            double[] lb = childLevel[c].levelBall;
+            ballImage(lb[0], lb[1], lb[2], lb[3], childToParent, 12 * c, ball);
+            childBall[4 * c] = ball[0];
+            childBall[4 * c + 1] = ball[1];
+            childBall[4 * c + 2] = ball[2];
+            childBall[4 * c + 3] = ball[3] * ball[3];
+        }
         provenance = b.provenance;
         if (provenance != null) provenance.geometry = this;
+    }
+
+    /** a + b for counts ≥ 0, held at Long.MAX_VALUE rather than wrapping (10 copies nested 24 deep are 10²⁴). */
+    static long saturated(long a, long b) {
+        long s = a + b;
+        return s < 0 ? Long.MAX_VALUE : s;
+    }
+
+    /** The union of the bounded primitives' boxes, in this level's space. */
+    private double[] box() {
+        double[] box = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
+            Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        float[] b = new float[6];
+        for (int i = 0, n = boundedCount(); i < n; i++) {
+            bounds(i, b, 0);
+            for (int k = 0; k < 3; k++) {
+                box[k] = Math.min(box[k], b[k]);
+                box[3 + k] = Math.max(box[3 + k], b[3 + k]);
+            }
+        }
+        return box;
+    }
+
+    /** A ball about the centre of {@link #levelBox} holding every bounded primitive's ball. */
+    private double[] ball() {
+        double cx = 0.5 * (levelBox[0] + levelBox[3]), cy = 0.5 * (levelBox[1] + levelBox[4]), cz = 0.5 * (levelBox[2] + levelBox[5]);
+        double r = 0;
+        double[] b = new double[4];
+        for (int i = 0, n = boundedCount(); i < n; i++) {
+            primitiveBall(i, b);
+            r = Math.max(r, Math.sqrt(sq(b[0] - cx) + sq(b[1] - cy) + sq(b[2] - cz)) + b[3]);
+        }
+        return new double[] {cx, cy, cz, r * (1 + 1e-9)};
+    }
+
+    /** A ball holding primitive id of this level, in this level's space (centre, radius) into b[0..3]. */
+    private void primitiveBall(int id, double[] b) {
+        if (id < sphereCount) {
+            // unit sphere → level: centre the translation, radius at most the linear part's norm
+            double[] u = Affine.of(Arrays.copyOfRange(sphereToUnit, 12 * id, 12 * id + 12)).inverse().toArray();
+            ballImage(0, 0, 0, 1, u, 0, b);
+            return;
+        }
+        int inst = id - sphereCount;
+        if (inst < instanceCount) {
+            Mesh mesh = meshes[instanceMesh[inst]];
+            ballImage(mesh.ball[0], mesh.ball[1], mesh.ball[2], mesh.ball[3], instanceToWorld, 12 * inst, b);
+        } else {
+            int c = inst - instanceCount;
+            double[] lb = childLevel[c].levelBall;
+            ballImage(lb[0], lb[1], lb[2], lb[3], childToParent, 12 * c, b);
+        }
+    }
+
+    /**
+     * A ball holding the image of ball (x, y, z; r) under the affine map m[o..o+11]: the
+     * centre's image and r times a bound on the map's largest stretch: its scale where the
+     * map is a similarity (LᵀL = s²I, as {@link #ball(int)} tests), else the Frobenius norm.
+     */
+    private static void ballImage(double x, double y, double z, double r, double[] m, int o, double[] b) {
+        b[0] = m[o] * x + m[o + 1] * y + m[o + 2] * z + m[o + 3];
+        b[1] = m[o + 4] * x + m[o + 5] * y + m[o + 6] * z + m[o + 7];
+        b[2] = m[o + 8] * x + m[o + 9] * y + m[o + 10] * z + m[o + 11];
+        b[3] = r * stretch(m, o) + 1e-9 * (Math.abs(b[0]) + Math.abs(b[1]) + Math.abs(b[2]));
+    }
+
+    /** A bound on how far the linear part of m[o..o+11] stretches a vector, with a margin for rounding. */
+    private static double stretch(double[] m, int o) {
+        double f2 = 0;
+        for (int i = 0; i < 3; i++) for (int j = 0; j < 3; j++) f2 += sq(m[o + 4 * i + j]);
+        double s2 = f2 / 3;
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                // column dot products: LᵀL
+                double dot = m[o + i] * m[o + j] + m[o + 4 + i] * m[o + 4 + j] + m[o + 8 + i] * m[o + 8 + j];
+                if (!(Math.abs(dot - (i == j ? s2 : 0)) <= 1e-12 * s2)) return Math.sqrt(f2) * (1 + 1e-12);
+            }
+        }
+        return Math.sqrt(s2) * (1 + 1e-9);
     }
 
     public static SceneGeometry of(Scene scene) { return of(scene, Intersector.BVH_THRESHOLD); }
 
     /** With a BVH for every mesh of at least {@code treeAt} triangles (tests and benchmarks choose). */
-    public static SceneGeometry of(Scene scene, int treeAt) { return build(scene, treeAt, null); }
+    public static SceneGeometry of(Scene scene, int treeAt) { return build(scene, treeAt, FLATTEN_ALL, FLATTEN_SMALL, false); }
 
-    /** The same geometry, also recording where each primitive came from (for explaining pixels). */
-    public static SceneGeometry withProvenance(Scene scene) {
-        return build(scene, Intersector.BVH_THRESHOLD, new Provenance(scene.materials()));
+    /**
+     * With levels made where a scene places more than {@code flattenAll} copies, for every
+     * model placing more than {@code flattenSmall} (tests: 0 and 0 make a level of every
+     * instanced model that places anything; {@code Long.MAX_VALUE} flattens everything).
+     */
+    public static SceneGeometry of(Scene scene, long flattenAll, long flattenSmall) {
+        return build(scene, Intersector.BVH_THRESHOLD, flattenAll, flattenSmall, false);
     }
 
-    private static SceneGeometry build(Scene scene, int treeAt, Provenance provenance) {
+    /** The same geometry, also recording where each primitive came from (for explaining pixels). */
+    public static SceneGeometry withProvenance(Scene scene) { return withProvenance(scene, FLATTEN_ALL, FLATTEN_SMALL); }
+
+    /** {@link #withProvenance(Scene)} with the levels chosen as {@link #of(Scene, long, long)} does. */
+    public static SceneGeometry withProvenance(Scene scene, long flattenAll, long flattenSmall) {
+        return build(scene, Intersector.BVH_THRESHOLD, flattenAll, flattenSmall, true);
+    }
+
+    private static SceneGeometry build(Scene scene, int treeAt, long flattenAll, long flattenSmall, boolean provenance) {
         long start = System.nanoTime();
-        Builder b = new Builder(scene.vertices(), treeAt, provenance);
-        for (Material m : scene.materials()) b.appendMaterial(m);
-        b.add(scene.root(), Affine.IDENTITY);
-        return new SceneGeometry(b, System.nanoTime() - start);
+        Shared s = new Shared(scene.vertices(), treeAt, flattenSmall, provenance ? scene.materials() : null);
+        for (Material m : scene.materials()) s.appendMaterial(m);
+        Counts all = s.counts(scene.root());
+        s.flattenEverything = saturated(all.bounded(), all.planes()) <= flattenAll;
+        Builder world = new Builder(s, 0);
+        world.add(scene.root(), Affine.IDENTITY);
+        Mesh[] meshes = s.meshList.toArray(new Mesh[0]);
+        SceneGeometry[] levels = new SceneGeometry[s.levels.size() + 1];
+        for (Builder b : s.levels) levels[b.id] = new SceneGeometry(b, meshes, null, levels, 0); // children first
+        double[] materials = Arrays.copyOf(s.mat, s.nMat * MATERIAL_STRIDE);
+        return new SceneGeometry(world, meshes, materials, levels, System.nanoTime() - start);
     }
 
     /** Where each primitive came from; null unless built {@link #withProvenance}. */
@@ -134,11 +321,22 @@ public final class SceneGeometry {
         sphereBall[4 * i + 3] = 1 / s2;
     }
 
+    /** Spheres in this level itself (the world's: every sphere copied into it). */
     public int sphereCount() { return sphereCount; }
-    /** Triangles placed in the scene, counting every instance's copies. */
-    public long placedTriangleCount() { return triangleCount; }
+    /** Spheres placed in the scene, counting every instance's copies in every level (saturating at Long.MAX_VALUE). */
+    public long placedSphereCount() { return placedSpheres; }
+    /** Triangles placed in the scene, counting every instance's copies (saturating at Long.MAX_VALUE). */
+    public long placedTriangleCount() { return placedTriangles; }
     /** Triangles placed in the scene (as {@link #placedTriangleCount()}), for scenes below 2³¹. */
-    public int triangleCount() { return (int) Math.min(Integer.MAX_VALUE, triangleCount); }
+    public int triangleCount() { return (int) Math.min(Integer.MAX_VALUE, placedTriangles); }
+    /** Mesh instances placed, counting those in every copy of every level. */
+    public long placedMeshInstanceCount() { return placedMeshInstances; }
+    /** Nested levels: distinct models kept as levels of their own (0 for a flattened scene). */
+    public int levelCount() { return levels == null ? 0 : levels.length - 1; }
+    /** Child instances (a level placed in another) counting every copy, from this level down. */
+    public long placedLevelInstanceCount() { return placedChildren; }
+    /** How deep levels nest below this one. */
+    public int levelHeight() { return levelHeight; }
     /** Triangles stored: each mesh once, however often it is placed. */
     public long storedTriangleCount() {
         long n = 0;
@@ -149,13 +347,17 @@ public final class SceneGeometry {
     /** Time making this took, its meshes' BVHs included. */
     public long meshBuildNanos() { return buildNanos; }
     public int meshCount() { return meshes.length; }
+    /** Mesh instances in this level itself. */
     public int instanceCount() { return instanceCount; }
-    /** Top-level primitives an acceleration structure can bound: spheres, then mesh instances. */
-    public int boundedCount() { return sphereCount + instanceCount; }
+    /** Child instances (nested levels placed) in this level itself. */
+    public int childCount() { return childCount; }
+    /** This level's primitives an acceleration structure can bound: spheres, then mesh instances, then child instances. */
+    public int boundedCount() { return sphereCount + instanceCount + childCount; }
 
     /**
-     * Writes the world bounds of top-level primitive {@code id} (spheres first, then
-     * instances) into out[at..at+5], rounded outwards to floats.
+     * Writes the bounds of this level's primitive {@code id} (spheres first, then mesh
+     * instances, then child instances) in this level's space into out[at..at+5], rounded
+     * outwards to floats.
      */
     void bounds(int id, float[] out, int at) {
         if (id < sphereCount) {
@@ -169,9 +371,26 @@ public final class SceneGeometry {
             return;
         }
         int inst = id - sphereCount;
-        double[] mb = meshes[instanceMesh[inst]].box;
-        double[] m = instanceToWorld;
-        int o = 12 * inst;
+        if (inst < instanceCount) boxImage(meshes[instanceMesh[inst]].box, instanceToWorld, 12 * inst, out, at);
+        else childBounds(inst - instanceCount, out, at);
+    }
+
+    /** Child instance c's bounds: its level's box image, cut down to the box of its level's ball image. */
+    private void childBounds(int c, float[] out, int at) {
+        boxImage(childLevel[c].levelBox, childToParent, 12 * c, out, at);
+        double[] lb = childLevel[c].levelBall, b = new double[4];
+        ballImage(lb[0], lb[1], lb[2], lb[3], childToParent, 12 * c, b);
+        for (int i = 0; i < 3; i++) {
+            float lo = Math.max(out[at + i], Math.nextDown((float) (b[i] - b[3]))), hi = Math.min(out[at + 3 + i], Math.nextUp((float) (b[i] + b[3])));
+            if (lo <= hi) {
+                out[at + i] = lo;
+                out[at + 3 + i] = hi;
+            }
+        }
+    }
+
+    /** The bounds of box mb (min x y z, max x y z) under the affine map m[o..o+11], rounded outwards, into out[at..at+5]. */
+    private static void boxImage(double[] mb, double[] m, int o, float[] out, int at) {
         for (int i = 0; i < 3; i++) {
             // the image of an axis-aligned box: centre ± Σ_j |m_ij|·half_j (Arvo 1990)
             double c = m[o + 4 * i + 3], e = 0;
@@ -193,9 +412,18 @@ public final class SceneGeometry {
      * triangle is flat (some corner's d is zero).
      */
     public void triangleNormals(int inst, int tri, double[] out) {
-        Mesh mesh = meshes[instanceMesh[inst]];
-        double[] v = mesh.positions, m = instanceToWorld, w = worldToInstance;
-        int o = 12 * inst;
+        normals(meshes[instanceMesh[inst]], tri, instanceToWorld, worldToInstance, 12 * inst, out);
+    }
+
+    /** {@link #triangleNormals(int, int, double[])} of the triangle a hit names, in whatever level it lies. */
+    public void triangleNormals(Hit h, double[] out) {
+        if (h.depth == 0) triangleNormals(h.instance, h.index, out);
+        else normals(h.level.meshes[h.level.instanceMesh[h.instance]], h.index, h.meshToWorld, h.worldToMesh, 0, out);
+    }
+
+    /** The normals of triangle tri of a mesh placed with mesh → world m[o..o+11] and world → mesh w[o..o+11]. */
+    private static void normals(Mesh mesh, int tri, double[] m, double[] w, int o, double[] out) {
+        double[] v = mesh.positions;
         int a = mesh.corners[3 * tri], b = mesh.corners[3 * tri + 1], c = mesh.corners[3 * tri + 2];
         // world corners, as Affine.applyToPoint computes them
         double ax = m[o] * v[a] + m[o + 1] * v[a + 1] + m[o + 2] * v[a + 2] + m[o + 3];
@@ -234,9 +462,17 @@ public final class SceneGeometry {
      * out[at..at+8], as {@link #triangleNormals} computes them (Affine.applyToPoint's order).
      */
     public void triangleCorners(int inst, int tri, double[] out, int at) {
-        Mesh mesh = meshes[instanceMesh[inst]];
-        double[] v = mesh.positions, m = instanceToWorld;
-        int o = 12 * inst;
+        corners(meshes[instanceMesh[inst]], tri, instanceToWorld, 12 * inst, out, at);
+    }
+
+    /** {@link #triangleCorners(int, int, double[], int)} of the triangle a hit names, in whatever level it lies. */
+    public void triangleCorners(Hit h, double[] out, int at) {
+        if (h.depth == 0) triangleCorners(h.instance, h.index, out, at);
+        else corners(h.level.meshes[h.level.instanceMesh[h.instance]], h.index, h.meshToWorld, 0, out, at);
+    }
+
+    private static void corners(Mesh mesh, int tri, double[] m, int o, double[] out, int at) {
+        double[] v = mesh.positions;
         for (int k = 0; k < 3; k++, at += 3) {
             int p = mesh.corners[3 * tri + k];
             out[at] = m[o] * v[p] + m[o + 1] * v[p + 1] + m[o + 2] * v[p + 2] + m[o + 3];
@@ -289,16 +525,72 @@ public final class SceneGeometry {
         return mesh.source.line(mesh.original(tri));
     }
 
+    /** The material index of the sphere or triangle a hit names, in whatever level it lies. */
+    public int material(Hit h) {
+        SceneGeometry g = h.depth == 0 ? this : h.level;
+        return h.kind == Hit.SPHERE ? g.sphereMaterial[h.index] : h.kind == Hit.PLANE ? planeMaterial[h.index]
+                : g.triangleMaterial(h.instance, h.index);
+    }
+
+    /**
+     * Completes a hit found in a nested level (on the world: {@code h.depth > 0}): composes
+     * the transforms of the child instances on its path into world → unit sphere
+     * ({@link Hit#sphereToUnit}) or mesh ↔ world ({@link Hit#meshToWorld}, {@link Hit#worldToMesh}).
+     */
+    void completeNested(Hit h) {
+        double[] toWorld = h.scratch, fromWorld = h.scratch2;
+        System.arraycopy(IDENTITY, 0, toWorld, 0, 12);
+        System.arraycopy(IDENTITY, 0, fromWorld, 0, 12);
+        SceneGeometry g = this;
+        for (int k = 0; k < h.depth; k++) {
+            int c = h.path[k];
+            compose(toWorld, 0, g.childToParent, 12 * c, toWorld);     // C ← C · (child → parent)
+            compose(g.parentToChild, 12 * c, fromWorld, 0, fromWorld); // W ← (parent → child) · W
+            g = g.childLevel[c];
+        }
+        if (h.kind == Hit.SPHERE) {
+            compose(g.sphereToUnit, 12 * h.index, fromWorld, 0, h.sphereToUnit);
+        } else {
+            compose(toWorld, 0, g.instanceToWorld, 12 * h.instance, h.meshToWorld);
+            compose(g.worldToInstance, 12 * h.instance, fromWorld, 0, h.worldToMesh);
+        }
+    }
+
+    private static final double[] IDENTITY = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+
+    /** out[0..11] = a[ao..ao+11] · b[bo..bo+11] as affine maps (b applied first); out may be a or b. */
+    private static void compose(double[] a, int ao, double[] b, int bo, double[] out) {
+        double r0 = 0, r1 = 0, r2 = 0, r3 = 0, r4 = 0, r5 = 0, r6 = 0, r7 = 0, r8 = 0, r9 = 0, r10 = 0, r11 = 0;
+        for (int k = 0; k < 3; k++) {
+            double a0 = a[ao + k], a1 = a[ao + 4 + k], a2 = a[ao + 8 + k]; // column k of a's linear part
+            double b0 = b[bo + 4 * k], b1 = b[bo + 4 * k + 1], b2 = b[bo + 4 * k + 2], b3 = b[bo + 4 * k + 3]; // row k of b
+            r0 += a0 * b0; r1 += a0 * b1; r2 += a0 * b2; r3 += a0 * b3;
+            r4 += a1 * b0; r5 += a1 * b1; r6 += a1 * b2; r7 += a1 * b3;
+            r8 += a2 * b0; r9 += a2 * b1; r10 += a2 * b2; r11 += a2 * b3;
+        }
+        r3 += a[ao + 3];
+        r7 += a[ao + 7];
+        r11 += a[ao + 11];
+        out[0] = r0; out[1] = r1; out[2] = r2; out[3] = r3; out[4] = r4; out[5] = r5;
+        out[6] = r6; out[7] = r7; out[8] = r8; out[9] = r9; out[10] = r10; out[11] = r11;
+    }
+
     /**
      * The world corners of every placed triangle, 9 doubles each, instance by instance and
      * in input order within each: a fresh array for tests and tools (the renderer never makes one).
      */
     public double[] worldTriangleCorners() {
         double[] out = new double[9 * triangleCount()];
-        int k = 0;
+        corners(Affine.IDENTITY, out, 0);
+        return out;
+    }
+
+    /** Writes this level's triangles under level → world {@code toWorld} from out[k], then its children's; returns the new k. */
+    private int corners(Affine toWorld, double[] out, int k) {
         for (int inst = 0; inst < instanceCount; inst++) {
             Mesh mesh = meshes[instanceMesh[inst]];
-            Affine m = Affine.of(Arrays.copyOfRange(instanceToWorld, 12 * inst, 12 * inst + 12));
+            Affine local = Affine.of(Arrays.copyOfRange(instanceToWorld, 12 * inst, 12 * inst + 12));
+            Affine m = toWorld == Affine.IDENTITY ? local : toWorld.times(local);
             for (int t = 0; t < mesh.count; t++) {
                 for (int c = 0; c < 3; c++) {
                     Vec3 p = m.applyToPoint(mesh.vertices.position(mesh.source.corner(t, c)));
@@ -308,60 +600,80 @@ public final class SceneGeometry {
                 }
             }
         }
-        return out;
+        for (int c = 0; c < childCount; c++) {
+            k = childLevel[c].corners(toWorld.times(Affine.of(Arrays.copyOfRange(childToParent, 12 * c, 12 * c + 12))), out, k);
+        }
+        return k;
     }
 
     private static double sq(double v) { return v * v; }
 
-    private static final class Builder {
+    /** Copies a model places, counting every instance's, held at Long.MAX_VALUE: bounded ones (spheres, meshes) and planes. */
+    private record Counts(long bounded, long planes) {}
+
+    /** What the builders of all levels share: the material table, the meshes, the levels made so far. */
+    private static final class Shared {
         final Vertices v;
-        double[] sph = new double[12 * 4], pln = new double[6 * 2], mat = new double[MATERIAL_STRIDE * 4];
-        int[] sphMat = new int[4], plnMat = new int[2];
-        int nSph, nPln, nMat;
+        /** Meshes of at least this many triangles get a BVH. */
+        final int treeAt;
+        final long flattenSmall;
+        /** True: the whole scene is copied into the world, as before levels. */
+        boolean flattenEverything;
+        /** The scene's materials where provenance is recorded, else null. */
+        final List<Material> provenanceMaterials;
+        double[] mat = new double[MATERIAL_STRIDE * 4];
+        int nMat;
         final Map<Material, Integer> materialIndex = new IdentityHashMap<>();
         final List<Mesh> meshList = new ArrayList<>();
         /** Per model: its meshes, one per distinct surface CMT, built when the model is first placed. */
         final Map<Group, Map<Affine, Integer>> meshesOf = new IdentityHashMap<>();
-        /** Meshes of at least this many triangles get a BVH. */
-        final int treeAt;
         /** Scene vertex → mesh vertex while a mesh is made (see {@link Mesh}). */
         int[] vertexScratch;
-        int[] instMesh = new int[4];
-        double[] instToWorld = new double[48], worldToInst = new double[48];
-        boolean[] instIdentity = new boolean[4];
-        int nInst;
-        final Provenance provenance;
-        /** With provenance: the instances that place the group being added, innermost first. */
-        Provenance.Chain chain;
+        final Map<Group, Counts> counts = new IdentityHashMap<>();
+        /** Per model made a level: its id, or −1 where the level came out empty. */
+        final Map<Group, Integer> levelOf = new IdentityHashMap<>();
+        /** The nested levels' builders, id − 1 each, children before the levels that place them. */
+        final List<Builder> levels = new ArrayList<>();
 
-        Builder(Vertices v, int treeAt, Provenance provenance) {
+        Shared(Vertices v, int treeAt, long flattenSmall, List<Material> provenanceMaterials) {
             this.v = v;
             this.treeAt = treeAt;
-            this.provenance = provenance;
+            this.flattenSmall = flattenSmall;
+            this.provenanceMaterials = provenanceMaterials;
         }
 
-        void add(Group g, Affine parent) {
-            boolean top = parent.isIdentity();
-            Affine lastS = null, lastWorld = null;
+        /** What g places, each model counted once however often it is instanced: bounded by the input's size. */
+        Counts counts(Group g) {
+            Counts known = counts.get(g);
+            if (known != null) return known;
+            long bounded = g.triangles().size(), planes = 0;
             for (Surface s : g.surfaces()) {
-                // consecutive surfaces mostly share one CMT object: compose it once
-                if (s.transform() != lastS) {
-                    lastS = s.transform();
-                    lastWorld = top ? lastS : parent.times(lastS);
-                }
-                if (s instanceof Sphere sp) sphere(sp, lastWorld);
-                else if (s instanceof Plane pl) plane(pl, lastWorld);
-            }
-            for (Map.Entry<Affine, Integer> e : meshes(g).entrySet()) {
-                Affine s = e.getKey();
-                instance(e.getValue(), top ? s : parent.times(s));
+                if (s instanceof Plane) planes++;
+                else bounded++;
             }
             for (Instance i : g.instances()) {
-                Provenance.Chain outer = chain;
-                if (provenance != null) chain = new Provenance.Chain(i, outer);
-                add(i.model(), top ? i.transform() : parent.times(i.transform()));
-                chain = outer;
+                Counts c = counts(i.model());
+                bounded = saturated(bounded, c.bounded());
+                planes = saturated(planes, c.planes());
             }
+            Counts c = new Counts(bounded, planes);
+            counts.put(g, c);
+            return c;
+        }
+
+        /** The id of model g's level, made on first use (−1: nothing in it can be bounded). */
+        int level(Group g) {
+            Integer known = levelOf.get(g);
+            if (known != null) return known;
+            Builder b = new Builder(this, levels.size() + 1);
+            b.add(g, Affine.IDENTITY);
+            int id = -1;
+            if (b.nSph + b.nInst + b.nChild > 0) {
+                b.id = id = levels.size() + 1; // numbered once its children are, so children come first
+                levels.add(b);
+            }
+            levelOf.put(g, id);
+            return id;
         }
 
         /** The meshes of model g, one per {@link Triangles} (per CMT), built when g is first placed. */
@@ -381,6 +693,117 @@ public final class SceneGeometry {
             return result;
         }
 
+        int material(Material m) {
+            Integer known = materialIndex.get(m);
+            return known != null ? known : appendMaterial(m);
+        }
+
+        /** Adds m as the next material, whether or not it is already there (the scene's materials keep their indices). */
+        int appendMaterial(Material m) {
+            if (mat.length < (nMat + 1) * MATERIAL_STRIDE) mat = Arrays.copyOf(mat, mat.length * 2);
+            int o = nMat * MATERIAL_STRIDE;
+            Builder.put(mat, o, m.ambient());
+            Builder.put(mat, o + 3, m.diffuse());
+            Builder.put(mat, o + 6, m.specular());
+            mat[o + 9] = m.exponent();
+            materialIndex.putIfAbsent(m, nMat);
+            return nMat++;
+        }
+    }
+
+    /** The arrays of one level while it is made: the world (id 0) or a nested level. */
+    private static final class Builder {
+        final Shared s;
+        final Vertices v;
+        /** 0: the world, which alone holds planes; a nested level's planes are copied into the world. */
+        int id;
+        final boolean world;
+        double[] sph = new double[12 * 4], pln = new double[6 * 2];
+        int[] sphMat = new int[4], plnMat = new int[2];
+        int nSph, nPln;
+        int[] instMesh = new int[4];
+        double[] instToWorld = new double[48], worldToInst = new double[48];
+        boolean[] instIdentity = new boolean[4];
+        int nInst;
+        int[] childLevel = new int[2];
+        double[] childToParent = new double[24], parentToChild = new double[24];
+        boolean[] childIdentity = new boolean[2];
+        int nChild;
+        final Provenance provenance;
+        /** With provenance: the instances that place the group being added, innermost first, from this level's root. */
+        Provenance.Chain chain;
+
+        Builder(Shared s, int id) {
+            this.s = s;
+            this.v = s.v;
+            this.id = id;
+            this.world = id == 0;
+            this.provenance = s.provenanceMaterials == null ? null : new Provenance(s.provenanceMaterials);
+        }
+
+        /** Adds what group g places under {@code parent} (g's space → this level's). */
+        void add(Group g, Affine parent) {
+            boolean top = parent.isIdentity();
+            Affine lastS = null, lastWorld = null;
+            for (Surface sf : g.surfaces()) {
+                // consecutive surfaces mostly share one CMT object: compose it once
+                if (sf.transform() != lastS) {
+                    lastS = sf.transform();
+                    lastWorld = top ? lastS : parent.times(lastS);
+                }
+                if (sf instanceof Sphere sp) sphere(sp, lastWorld);
+                else if (sf instanceof Plane pl && world) plane(pl, lastWorld); // a nested level's: see planes()
+            }
+            for (Map.Entry<Affine, Integer> e : s.meshes(g).entrySet()) {
+                Affine t = e.getKey();
+                instance(e.getValue(), top ? t : parent.times(t));
+            }
+            for (Instance i : g.instances()) {
+                Counts c = s.counts(i.model());
+                if (c.bounded() == 0 && (c.planes() == 0 || !world)) continue; // places nothing here
+                Affine t = top ? i.transform() : parent.times(i.transform());
+                Provenance.Chain outer = chain;
+                if (provenance != null) chain = new Provenance.Chain(i, outer);
+                if (s.flattenEverything || c.bounded() <= s.flattenSmall) {
+                    add(i.model(), t);
+                } else {
+                    if (world && c.planes() > 0) planes(i.model(), t);
+                    int level = s.level(i.model());
+                    if (level > 0) child(level, t);
+                }
+                chain = outer;
+            }
+        }
+
+        /** Copies the planes that group g places under {@code toWorld} into the world (only planes: the rest is a level). */
+        void planes(Group g, Affine toWorld) {
+            for (Surface sf : g.surfaces()) if (sf instanceof Plane pl) plane(pl, toWorld.times(sf.transform()));
+            for (Instance i : g.instances()) {
+                if (s.counts(i.model()).planes() == 0) continue;
+                Provenance.Chain outer = chain;
+                if (provenance != null) chain = new Provenance.Chain(i, outer);
+                planes(i.model(), toWorld.times(i.transform()));
+                chain = outer;
+            }
+        }
+
+        void child(int level, Affine toParent) {
+            if (toParent.isSingular()) return; // flattened to nothing visible
+            if (childLevel.length == nChild) {
+                int cap = 2 * nChild;
+                childLevel = Arrays.copyOf(childLevel, cap);
+                childToParent = Arrays.copyOf(childToParent, 12 * cap);
+                parentToChild = Arrays.copyOf(parentToChild, 12 * cap);
+                childIdentity = Arrays.copyOf(childIdentity, cap);
+            }
+            boolean identity = toParent.isIdentity();
+            toParent.copyInto(childToParent, 12 * nChild);
+            (identity ? toParent : toParent.inverse()).copyInto(parentToChild, 12 * nChild);
+            childIdentity[nChild] = identity;
+            childLevel[nChild++] = level;
+            if (provenance != null) provenance.childChains.add(chain);
+        }
+
         void instance(int mesh, Affine toWorld) {
             if (toWorld.isSingular()) return; // flattened to nothing visible
             if (instMesh.length == nInst) {
@@ -398,26 +821,9 @@ public final class SceneGeometry {
             if (provenance != null) provenance.instanceChains.add(chain);
         }
 
-        int material(Material m) {
-            Integer known = materialIndex.get(m);
-            return known != null ? known : appendMaterial(m);
-        }
-
-        /** Adds m as the next material, whether or not it is already there (the scene's materials keep their indices). */
-        int appendMaterial(Material m) {
-            if (mat.length < (nMat + 1) * MATERIAL_STRIDE) mat = Arrays.copyOf(mat, mat.length * 2);
-            int o = nMat * MATERIAL_STRIDE;
-            put(mat, o, m.ambient());
-            put(mat, o + 3, m.diffuse());
-            put(mat, o + 6, m.specular());
-            mat[o + 9] = m.exponent();
-            materialIndex.putIfAbsent(m, nMat);
-            return nMat++;
-        }
-
-        void sphere(Sphere s, Affine m) {
-            Vec3 c = v.position(s.vertex());
-            double r = v.direction(s.vertex()).length();
+        void sphere(Sphere sp, Affine m) {
+            Vec3 c = v.position(sp.vertex());
+            double r = v.direction(sp.vertex()).length();
             Affine unitToWorld = m.times(Affine.translation(c.x(), c.y(), c.z())).times(Affine.scale(r, r, r));
             if (unitToWorld.isSingular()) return; // a radius far below the CMT's scale: nothing to see
             if (sph.length < (nSph + 1) * 12) {
@@ -425,9 +831,9 @@ public final class SceneGeometry {
                 sphMat = Arrays.copyOf(sphMat, sphMat.length * 2);
             }
             unitToWorld.inverse().copyInto(sph, 12 * nSph);
-            sphMat[nSph++] = material(s.material());
+            sphMat[nSph++] = s.material(sp.material());
             if (provenance != null) {
-                provenance.spheres.add(s);
+                provenance.spheres.add(sp);
                 provenance.sphereChains.add(chain);
             }
         }
@@ -442,7 +848,7 @@ public final class SceneGeometry {
             }
             put(pln, 6 * nPln, q);
             put(pln, 6 * nPln + 3, n);
-            plnMat[nPln++] = material(p.material());
+            plnMat[nPln++] = s.material(p.material());
             if (provenance != null) {
                 provenance.planes.add(p);
                 provenance.planeChains.add(chain);

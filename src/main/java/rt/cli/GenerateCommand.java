@@ -26,7 +26,7 @@ import rt.tools.Generate;
         footer = {"", "Messages about an OBJ model go to standard error as FILE:LINE: warning: text"})
 final class GenerateCommand implements Callable<Integer> {
     @Parameters(index = "0", arity = "0..1", paramLabel = "KIND", completionCandidates = Kinds.class,
-            description = "checkerboard, sphere, spheres, instances, knot or obj (see Kinds)")
+            description = "checkerboard, sphere, spheres, instances, nested, knot or obj (see Kinds)")
     private String kind;
 
     @Parameters(index = "1..*", paramLabel = "ARG", description = "the kind's numbers, or for obj [OPTIONS] FILE.obj (see Kinds)")

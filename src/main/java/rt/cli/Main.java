@@ -337,15 +337,23 @@ public final class Main implements Callable<Integer> {
             double sah = renderer.bvhSahCost(); // NaN: no mesh has a tree, and so no build rate either
             String build = Double.isNaN(sah) ? ""
                     : String.format("%.2f M triangles/s, SAH cost %.2f; ", renderer.storedTriangleCount() / (buildNanos / 1e3), sah);
-            err.printf("%s%d primitives (%d triangles stored, %d mesh instances), %d BVH nodes built in %.1f ms"
-                    + " (%sscene set-up %.1f ms)%n", prefix, renderer.primitiveCount(), renderer.storedTriangleCount(),
-                    renderer.meshInstanceCount(), renderer.bvhNodeCount(), buildNanos / 1e6, build, (renderStart - setUpStart) / 1e6);
+            err.printf("%s%s primitives (%d triangles stored, %s mesh instances), %d BVH nodes built in %.1f ms"
+                    + " (%sscene set-up %.1f ms)%n", prefix, count(renderer.primitiveCount()), renderer.storedTriangleCount(),
+                    count(renderer.meshInstanceCount()), renderer.bvhNodeCount(), buildNanos / 1e6, build,
+                    (renderStart - setUpStart) / 1e6);
+            if (renderer.levelCount() > 0) {
+                err.printf("%s%d models kept as levels of their own, nesting %d deep, placed %s times%n", prefix,
+                        renderer.levelCount(), renderer.levelHeight(), count(renderer.levelInstanceCount()));
+            }
             err.printf("%srays: %d primary, %d shadow, %d reflection%n", prefix, r.primary(), r.shadow(), r.reflection());
             err.printf("%srender %.1f ms with %d threads, %.2f M rays/s%n", prefix, renderNanos / 1e6, threads,
                     r.total() / (renderNanos / 1e3));
         }
         return ExitCode.OK;
     }
+
+    /** A count for --stats; one held at Long.MAX_VALUE (10 copies nested 24 deep are 10²⁴) says so. */
+    private static String count(long n) { return n == Long.MAX_VALUE ? "over 9.2e18" : String.valueOf(n); }
 
     /**
      * {@code Files.newOutputStream(target)}, as a {@link FileOutputStream} where it can be (no

@@ -116,7 +116,9 @@ public final class Explainer {
     }
 
     private static boolean same(rt.accel.Hit a, rt.accel.Hit b) {
-        return a.kind == b.kind && a.index == b.index && (a.kind != rt.accel.Hit.TRIANGLE || a.instance == b.instance);
+        if (a.kind != b.kind || a.index != b.index || a.depth != b.depth) return false;
+        if (a.kind == rt.accel.Hit.TRIANGLE && a.instance != b.instance) return false;
+        return a.depth == 0 || a.level == b.level && java.util.Arrays.equals(a.path, 0, a.depth, b.path, 0, b.depth);
     }
 
     /** Builds the trees from the probe's calls, which nest as the rays do. */
@@ -155,10 +157,10 @@ public final class Explainer {
             boolean curved = false;
             if (triangle) {
                 double[] n = new double[12];
-                geometry.triangleNormals(hit.instance, hit.index, n);
+                geometry.triangleNormals(hit, n);
                 curved = n[3] != 0 || n[4] != 0 || n[5] != 0;
             }
-            Provenance.Source src = provenance.of(hit.kind, hit.index, hit.instance);
+            Provenance.Source src = provenance.of(hit);
             r.hit = new Hit(source(src), hit.t, point, geometricNormal, normal, curved,
                     triangle ? new Vec3(hit.wa, hit.wb, hit.wc) : null, outside, material(material, src.material()));
             for (Light l : lights) r.lights.add(new LightBuilder(l));
@@ -191,7 +193,7 @@ public final class Explainer {
         }
 
         private Occluder occluder(rt.accel.Hit h, rt.accel.Hit lit) {
-            return new Occluder(source(provenance.of(h.kind, h.index, h.instance)), h.t, same(h, lit));
+            return new Occluder(source(provenance.of(h)), h.t, same(h, lit));
         }
 
         @Override public void diffuse(Vec3 term) { open.peek().current.diffuse = term; }

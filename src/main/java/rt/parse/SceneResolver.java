@@ -47,18 +47,22 @@ final class SceneResolver {
     private final Settings settings;
 
     /**
-     * Hostile-input bounds: models nest at most this deep (so resolving and expanding them
-     * cannot overflow the stack), and a scene places at most this many copies once every
-     * instance is expanded (k models that each instance the previous one twice would
-     * otherwise place 2^k copies from a few lines). A copy is what the renderer stores per
-     * placement: a sphere, a plane, or a mesh — a model's triangles under one transform,
-     * however many — so a model of 10⁵ triangles placed 1000 times is 1000 copies, not 10⁸.
+     * Hostile-input bounds. Models nest at most this deep, so that resolving them and a
+     * ray's way down through nested levels cannot overflow a stack. Copies of spheres and
+     * meshes have no bound: a model instanced inside another is kept as it is (the
+     * renderer's levels), so 24 models each placing ten of the one before cost 24 models,
+     * not 10²⁴ copies; resolving is bounded by the input's size, each model resolved once.
      */
     static final int MAX_NESTING = 1000;
-    static final long MAX_PLACED_COPIES = 1L << 22;
+    /**
+     * Planes have no box to bound them, so every copy of a plane is copied out into the
+     * world and tested by every ray: a scene places at most this many (k models that each
+     * instance the previous one twice would otherwise place 2^k planes from a few lines).
+     */
+    static final long MAX_PLACED_PLANES = 1L << 20;
 
-    /** A resolved model: its group, how deep instances nest in it, and how many copies it places. */
-    private record Built(Group group, int height, long placed) {}
+    /** A resolved model: its group, how deep instances nest in it, and how many planes it places (at most the limit). */
+    private record Built(Group group, int height, long planes) {}
 
     private final Map<ModelDefinition, Built> built = new IdentityHashMap<>();
     private final Map<ModelDefinition, Boolean> building = new IdentityHashMap<>();
@@ -101,8 +105,8 @@ final class SceneResolver {
         }
         def.triangles.clear(); // the raw lines are no longer needed
         List<Instance> instances = new ArrayList<>();
-        // copies placed by the group itself: one per sphere and plane, one per mesh (a CMT's triangles)
-        long placed = surfaces.size() + triangles.size();
+        long planes = 0;
+        for (Surface s : surfaces) if (s instanceof Plane) planes++;
         int height = 0;
         for (InstanceRef ref : def.instances) {
             ModelDefinition target = ref.definition() != null ? ref.definition() : models.get(ref.name());
@@ -121,19 +125,20 @@ final class SceneResolver {
                             + "' is singular (it flattens space); instance left out");
                 } else if (model.height() >= MAX_NESTING) {
                     tooDeep(ref, name);
-                } else if (placed + model.placed() > MAX_PLACED_COPIES) {
-                    diagnostics.error(ref.line(), "io: this instance of '" + name + "' would place " + model.placed()
-                            + " more copies of spheres, planes or meshes, over the limit of " + MAX_PLACED_COPIES
-                            + " in one model or scene; instance left out");
+                } else if (planes + model.planes() > MAX_PLACED_PLANES) { // each model's count is at most the limit: no overflow
+                    diagnostics.error(ref.line(), "io: this instance of '" + name + "' would place " + model.planes()
+                            + " more planes, over the limit of " + MAX_PLACED_PLANES
+                            + " planes in one model or scene (a plane has no bounds, so each copy is tested by every ray);"
+                            + " instance left out");
                 } else {
                     instances.add(new Instance(name, model.group(), ref.transform(), ref.line()));
-                    placed += model.placed();
+                    planes += model.planes();
                     height = Math.max(height, model.height() + 1);
                 }
             }
         }
         building.remove(def);
-        Built b = new Built(new Group(surfaces, triangles, instances), height, placed);
+        Built b = new Built(new Group(surfaces, triangles, instances), height, planes);
         built.put(def, b);
         return b;
     }

@@ -43,7 +43,15 @@ public final class Renderer {
     Renderer(Scene scene, RenderOptions options, boolean skipWork) { this(scene, options, skipWork, false); }
 
     private Renderer(Scene scene, RenderOptions options, boolean skipWork, boolean provenance) {
-        this.data = new SceneData(scene, options.mode(), skipWork, provenance);
+        this(scene, options, skipWork, provenance, SceneGeometry.FLATTEN_ALL, SceneGeometry.FLATTEN_SMALL);
+    }
+
+    /**
+     * With the levels chosen as {@link SceneGeometry#of(Scene, long, long)} does (tests: the
+     * same scene nested and flattened renders the same picture).
+     */
+    Renderer(Scene scene, RenderOptions options, boolean skipWork, boolean provenance, long flattenAll, long flattenSmall) {
+        this.data = new SceneData(scene, options.mode(), skipWork, provenance, flattenAll, flattenSmall);
         this.options = options;
     }
 
@@ -77,13 +85,23 @@ public final class Renderer {
     public static void enableProbes() { System.setProperty(PROBES_PROPERTY, "true"); }
 
     public RenderOptions options() { return options; }
-    /** Spheres, placed triangles (every instance's copies) and planes. */
+    /** Spheres, placed triangles (every instance's copies, in every level) and planes; held at Long.MAX_VALUE. */
     public long primitiveCount() {
-        return data.geometry.sphereCount() + data.geometry.placedTriangleCount() + data.geometry.planeCount();
+        SceneGeometry g = data.geometry;
+        long n = g.placedSphereCount() + g.planeCount();
+        n = n < 0 ? Long.MAX_VALUE : n + g.placedTriangleCount();
+        return n < 0 ? Long.MAX_VALUE : n;
     }
     /** Triangles stored once per mesh, however often placed. */
     public long storedTriangleCount() { return data.geometry.storedTriangleCount(); }
-    public int meshInstanceCount() { return data.geometry.instanceCount(); }
+    /** Mesh instances placed, in every copy of every level (held at Long.MAX_VALUE). */
+    public long meshInstanceCount() { return data.geometry.placedMeshInstanceCount(); }
+    /** Models kept as levels of their own (0 where the scene is flattened). */
+    public int levelCount() { return data.geometry.levelCount(); }
+    /** How deep those levels nest. */
+    public int levelHeight() { return data.geometry.levelHeight(); }
+    /** Level instances placed, counting every copy (held at Long.MAX_VALUE). */
+    public long levelInstanceCount() { return data.geometry.placedLevelInstanceCount(); }
     public int bvhNodeCount() { return data.acceleration().nodeCount(); }
     /** The mesh BVHs' SAH cost (see {@link rt.accel.Bvh#meshSahCost}), for --stats. */
     public double bvhSahCost() { return data.acceleration().meshSahCost(); }
@@ -144,7 +162,7 @@ public final class Renderer {
      */
     public boolean nothingToHit() {
         SceneGeometry g = data.geometry;
-        return data.skipWork && g.sphereCount() == 0 && g.planeCount() == 0 && g.placedTriangleCount() == 0;
+        return data.skipWork && g.placedSphereCount() == 0 && g.planeCount() == 0 && g.placedTriangleCount() == 0;
     }
 
     /**

@@ -42,8 +42,14 @@ final class SceneData {
 
     /** {@code provenance}: the geometry also records where each primitive came from (explaining pixels). */
     SceneData(Scene scene, Mode mode, boolean skipWork, boolean provenance) {
+        this(scene, mode, skipWork, provenance, SceneGeometry.FLATTEN_ALL, SceneGeometry.FLATTEN_SMALL);
+    }
+
+    /** With the geometry's levels chosen by {@code flattenAll} and {@code flattenSmall} (see {@link SceneGeometry#of(Scene, long, long)}). */
+    SceneData(Scene scene, Mode mode, boolean skipWork, boolean provenance, long flattenAll, long flattenSmall) {
         this.skipWork = skipWork;
-        geometry = provenance ? SceneGeometry.withProvenance(scene) : SceneGeometry.of(scene);
+        geometry = provenance ? SceneGeometry.withProvenance(scene, flattenAll, flattenSmall)
+                : SceneGeometry.of(scene, flattenAll, flattenSmall);
         Settings st = scene.settings();
         precise = mode == Mode.PRECISE;
         diffuse = st.diffuse();

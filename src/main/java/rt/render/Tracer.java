@@ -143,9 +143,11 @@ class Tracer {
         final SceneGeometry g = s.geometry;
         switch (hit.kind) {
             case Hit.SPHERE -> {
-                // world normal = (world→unit linear part)ᵀ · (hit point in unit-sphere space)
-                double[] a = g.sphereToUnit;
-                int o = 12 * hit.index;
+                // world normal = (world→unit linear part)ᵀ · (hit point in unit-sphere space);
+                // a sphere of a nested level has its world→unit map composed in the hit
+                final boolean nested = hit.depth > 0;
+                double[] a = nested ? hit.sphereToUnit : g.sphereToUnit;
+                int o = nested ? 0 : 12 * hit.index;
                 double qx = a[o] * x + a[o + 1] * y + a[o + 2] * z + a[o + 3];
                 double qy = a[o + 4] * x + a[o + 5] * y + a[o + 6] * z + a[o + 7];
                 double qz = a[o + 8] * x + a[o + 9] * y + a[o + 10] * z + a[o + 11];
@@ -159,7 +161,7 @@ class Tracer {
                 nx = gx;
                 ny = gy;
                 nz = gz;
-                material = g.sphereMaterial[hit.index];
+                material = (nested ? hit.level : g).sphereMaterial[hit.index];
             }
             case Hit.PLANE -> {
                 int o = 6 * hit.index;
@@ -170,7 +172,7 @@ class Tracer {
             }
             default -> {
                 final double[] n = triangleNormals;
-                g.triangleNormals(hit.instance, hit.index, n);
+                g.triangleNormals(hit, n);
                 gx = n[0];
                 gy = n[1];
                 gz = n[2];
@@ -190,7 +192,7 @@ class Tracer {
                         nz *= inv;
                     }
                 }
-                material = g.triangleMaterial(hit.instance, hit.index);
+                material = g.material(hit);
             }
         }
         // two-sided surfaces: both normals face the incoming ray (a sphere knows which side it
@@ -208,7 +210,7 @@ class Tracer {
 
         // Rays leaving a sphere's outside (shadow rays towards lights it faces, the mirror
         // ray) cannot meet that sphere again, it being convex: skip testing it.
-        final int convexFrom = outside && hit.kind == Hit.SPHERE ? hit.index : -1;
+        final int convexFrom = outside && hit.kind == Hit.SPHERE && hit.depth == 0 ? hit.index : -1;
         isect.ignoreSphere(convexFrom);
 
         final double[] m = g.materials;
@@ -429,7 +431,7 @@ class Tracer {
      */
     private void smoothSurface(double x, double y, double z, boolean outside) {
         final double[] n = triangleNormals, v = corners;
-        s.geometry.triangleCorners(hit.instance, hit.index, v, 0);
+        s.geometry.triangleCorners(hit, v, 0);
         double side = outside ? 1 : -1;
         double mx = 0, my = 0, mz = 0; // P' − P
         for (int k = 0; k < 3; k++) {

@@ -23,10 +23,22 @@ public record Group(List<Surface> surfaces, List<Triangles> triangles, List<Inst
         return n;
     }
 
-    /** Surfaces (spheres, planes and triangles) placed by this group, counting every instance's copies. */
-    public long placedSurfaceCount() {
-        long n = surfaces.size() + triangleCount();
-        for (Instance i : instances) n += i.model().placedSurfaceCount();
+    /**
+     * Surfaces (spheres, planes and triangles) placed by this group, counting every
+     * instance's copies, held at Long.MAX_VALUE; each model counted once, however often it is
+     * placed, so nesting cannot make this walk long.
+     */
+    public long placedSurfaceCount() { return placed(this, new java.util.IdentityHashMap<>()); }
+
+    private static long placed(Group g, java.util.Map<Group, Long> known) {
+        Long k = known.get(g);
+        if (k != null) return k;
+        long n = g.surfaces.size() + g.triangleCount();
+        for (Instance i : g.instances) {
+            n += placed(i.model(), known);
+            if (n < 0) n = Long.MAX_VALUE;
+        }
+        known.put(g, n);
         return n;
     }
 }

@@ -15,7 +15,7 @@ import java.nio.file.Path;
  */
 public final class Generate {
     /** The scene kinds, in the order {@link #USAGE} lists them (the command line completes them). */
-    public static final java.util.List<String> KINDS = java.util.List.of("checkerboard", "sphere", "spheres", "instances", "knot", "obj");
+    public static final java.util.List<String> KINDS = java.util.List.of("checkerboard", "sphere", "spheres", "instances", "nested", "knot", "obj");
 
     public static final String USAGE = """
             usage: rt generate KIND ARGS... > scene.rts
@@ -23,6 +23,9 @@ public final class Generate {
               sphere N                tessellated sphere of ~N triangles over a plane
               spheres N [SEED]        N random spheres
               instances K N [SEED]    K×K instances of a ~N-triangle model
+              nested D K LEAF [SEED]  models nested D deep, each placing K turned,
+                                      scaled copies of the one before; LEAF, in
+                                      the innermost: none, sphere or triangle
               knot N                  an OBJ model (not RTS): a trefoil knot tube of
                                       ~N triangles with its normals, to stage
               obj [OPTIONS] FILE.obj  an OBJ model as RTS: v, vn, f (fans; smooth
@@ -95,6 +98,10 @@ public final class Generate {
                     if (args.length < 3) return usage(err, name, "instances needs K and N");
                     Generators.instanceGrid(s, positive(args[1]), positive(args[2]), seed(args, 3));
                 }
+                case "nested" -> {
+                    if (args.length < 4) return usage(err, name, "nested needs D, K and LEAF");
+                    Generators.nested(s, positive(args[1]), positive(args[2]), leaf(args[3]), seed(args, 4));
+                }
                 default -> { return usage(err, name, "unknown scene kind '" + args[0] + "'"); }
             }
             s.flush();
@@ -110,6 +117,15 @@ public final class Generate {
             err.println(name + ": internal error: " + e); // a bug; still no stack trace for the user
             return 4;
         }
+    }
+
+    private static Generators.Leaf leaf(String s) {
+        return switch (s) {
+            case "none" -> Generators.Leaf.NONE;
+            case "sphere" -> Generators.Leaf.SPHERE;
+            case "triangle" -> Generators.Leaf.TRIANGLE;
+            default -> throw new IllegalArgumentException("LEAF is none, sphere or triangle, not '" + s + "'");
+        };
     }
 
     /**

@@ -154,6 +154,74 @@ final class Generators {
         }
     }
 
+    /** What the innermost model of {@link #nested} holds. */
+    enum Leaf { NONE, SPHERE, TRIANGLE }
+
+    /**
+     * Models nested {@code depth} deep: model m0 holds the leaf (nothing, a unit sphere or a
+     * triangle), and each model m1..m{depth} places {@code fanout} copies of the one before,
+     * each moved to a random point of the unit ball, turned at random and scaled by
+     * {@link #NESTED_SCALE}; the scene places m{depth} once, over a ground plane. With fanout
+     * 10 and depth 24 that is 10²⁴ leaves from about 30·depth lines: a cloud (the copies'
+     * union is a fractal of dimension log 10 / log(1/0.45) ≈ 2.9, so rays meet it) that only
+     * multi-level instancing can render.
+     */
+    static void nested(SceneText s, int depth, int fanout, Leaf leaf, long seed) throws IOException {
+        SplittableRandom r = new SplittableRandom(seed);
+        s.line("## models nested " + depth + " deep, each placing " + fanout + " copies of the one before, of "
+                + leaf.name().toLowerCase(java.util.Locale.ROOT) + ", seed " + seed);
+        s.line("se d s a 1 0.25");
+        double reach = 1 / (1 - NESTED_SCALE); // the cloud lies within this radius of the origin
+        vertex(s, 0, 0.35 * reach, 2.6 * reach, 0, -0.35, -2.6);
+        s.line("cc 0");
+        vertex(s, -2 * reach, 3 * reach, 2.5 * reach, 0, 0, 0);
+        s.line("pl 1 0.9");
+        vertex(s, 0, -1.05 * reach, 0, 0, 1, 0);
+        s.line("dm 0.45 0.5 0.55");
+        s.line("sm 0 0 0 1");
+        s.line("ps 2");
+        s.line("so m0");
+        s.line("dm 0.9 0.55 0.25");
+        s.line("sm 0.3 0.3 0.3 24");
+        switch (leaf) {
+            case SPHERE -> {
+                vertex(s, 0, 0, 0, 1, 0, 0);
+                s.line("ss 3");
+            }
+            case TRIANGLE -> {
+                vertex(s, -1, -0.8, 0, 0, 0, 1);
+                vertex(s, 1, -0.8, 0, 0, 0, 1);
+                vertex(s, 0, 1, 0, 0, 0, 1);
+                s.line("ts 3 4 5");
+            }
+            case NONE -> { }
+        }
+        s.line("eo h");
+        double k = NESTED_SCALE;
+        for (int level = 1; level <= depth; level++) {
+            s.line("so m" + level);
+            for (int c = 0; c < fanout; c++) {
+                double x, y, z; // uniform in the unit ball
+                do {
+                    x = 2 * r.nextDouble() - 1;
+                    y = 2 * r.nextDouble() - 1;
+                    z = 2 * r.nextDouble() - 1;
+                } while (x * x + y * y + z * z > 1);
+                s.line("ix");
+                s.word("tx").num(x).num(y).num(z).end();
+                s.word("rx").num(r.nextDouble() * 360).num(r.nextDouble() * 360).num(r.nextDouble() * 360).end();
+                s.word("hx").num(k).num(0).num(0).num(0).num(0).num(k).num(0).num(0).num(0).num(0).num(k).num(0).end();
+                s.line("io m" + (level - 1));
+            }
+            s.line("eo h");
+        }
+        s.line("ix");
+        s.line("io m" + depth);
+    }
+
+    /** The scale of each copy in {@link #nested}. */
+    static final double NESTED_SCALE = 0.45;
+
     static void vertex(SceneText s, double x, double y, double z, double dx, double dy, double dz) throws IOException {
         s.word("vv").num(x).num(y).num(z).num(dx).num(dy).num(dz).end();
     }

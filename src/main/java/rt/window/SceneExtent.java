@@ -1,5 +1,7 @@
 package rt.window;
 
+import java.util.IdentityHashMap;
+import java.util.Map;
 import java.util.Optional;
 import rt.math.Affine;
 import rt.math.Vec3;
@@ -21,10 +23,20 @@ public record SceneExtent(Vec3 min, Vec3 max) {
 
     public double halfDiagonal() { return max.minus(min).length() / 2; }
 
+    /**
+     * Scenes placing at most this many surfaces are measured copy by copy, every corner
+     * transformed; bigger ones (models nested deep place 10²⁴) model by model, each model's box
+     * in its own space once, an instance's box the bounds of its model's box under the
+     * instance's transform: a little larger where instances turn, but found in time bounded by
+     * the input.
+     */
+    static final long EXACT_WALK = 1 << 20;
+
     /** Empty when the scene has no sphere or triangle. */
     public static Optional<SceneExtent> of(Scene scene) {
         Walker w = new Walker(scene.vertices());
-        w.add(scene.root(), Affine.IDENTITY);
+        if (scene.root().placedSurfaceCount() <= EXACT_WALK) w.add(scene.root(), Affine.IDENTITY);
+        else w.include(w.box(scene.root()), Affine.IDENTITY);
         if (w.min[0] > w.max[0]) return Optional.empty();
         return Optional.of(new SceneExtent(new Vec3(w.min[0], w.min[1], w.min[2]), new Vec3(w.max[0], w.max[1], w.max[2])));
     }
@@ -44,7 +56,39 @@ public record SceneExtent(Vec3 min, Vec3 max) {
         final double[] min = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY};
         final double[] max = {Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
 
+        /** Per model: its box in its own space, min x y z then max x y z (empty: min > max). */
+        final Map<Group, double[]> boxes = new IdentityHashMap<>();
+
         Walker(Vertices v) { this.v = v; }
+
+        /** Model g's box in its own space, made once. */
+        double[] box(Group g) {
+            double[] known = boxes.get(g);
+            if (known != null) return known;
+            Walker own = new Walker(v);
+            for (Surface s : g.surfaces()) own.add(s, s.transform());
+            for (Triangles t : g.triangles()) {
+                for (int i = 0; i < 3 * t.count(); i++) own.include(t.transform().applyToPoint(v.position(t.corner(i / 3, i % 3))));
+            }
+            for (Instance i : g.instances()) own.include(box(i.model()), i.transform());
+            double[] box = {own.min[0], own.min[1], own.min[2], own.max[0], own.max[1], own.max[2]};
+            boxes.put(g, box);
+            return box;
+        }
+
+        /** The bounds of box b under m: centre ± Σ_j |m_ij|·half_j (Arvo 1990). */
+        void include(double[] b, Affine m) {
+            if (b[0] > b[3]) return;
+            for (int i = 0; i < 3; i++) {
+                double c = m.get(i, 3), e = 0;
+                for (int j = 0; j < 3; j++) {
+                    c += m.get(i, j) * 0.5 * (b[j] + b[3 + j]);
+                    e += Math.abs(m.get(i, j)) * 0.5 * (b[3 + j] - b[j]);
+                }
+                include(i, c - e);
+                include(i, c + e);
+            }
+        }
 
         void add(Group g, Affine parent) {
             for (Surface s : g.surfaces()) add(s, parent.times(s.transform()));

@@ -48,6 +48,19 @@ class HostileCliTest {
     static final String GOOD = "vv 0 0 -5 1 0 0\nss 0\nvv 0 5 0 0 0 0\npl 1 1\n";
     static final String BAD = GOOD + "zz what\nss 99\nvv 1 2 NaN 0 0 0\n";
 
+    /** Models nested 24 deep, ten copies each (10²⁴ leaves from some 1250 lines): rendered, exit 0, no message. */
+    @org.junit.jupiter.params.ParameterizedTest
+    @org.junit.jupiter.params.provider.ValueSource(strings = {"none", "sphere", "triangle"})
+    @org.junit.jupiter.api.Timeout(60)
+    void deeplyNestedModelsRenderWithoutAMessage(String leaf) throws IOException {
+        ByteArrayOutputStream scene = new ByteArrayOutputStream();
+        assertThat(rt.tools.Generate.run(new String[] {"nested", "24", "10", leaf}, new PrintStream(scene), System.err, "generate")).isZero();
+        Run r = run(scene.toByteArray(), "--strict");
+        assertThat(r.code()).isZero();
+        assertThat(r.err()).isEmpty();
+        assertThat(Files.size(r.out())).isGreaterThan(0);
+    }
+
     @Test
     void strictRefusesAnInputWithDiagnosticsAndWritesNoImage() throws IOException {
         Run r = run(BAD, "--strict");

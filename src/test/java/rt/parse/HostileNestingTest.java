@@ -42,14 +42,35 @@ class HostileNestingTest {
     }
 
     @Test
-    void doublingInstancesStopAtThePlacedSurfaceLimit() {
+    void doublingInstancesOfASphereAreKeptWholeAndSaySoNothing() {
+        // 60 models each placing the one before twice: 2⁶⁰ spheres from 241 lines, resolved model by model
         StringBuilder sb = new StringBuilder("vv 0 0 -5 0.5 0 0\nso m0\nss 0\neo h\n");
         for (int i = 1; i <= 60; i++) sb.append("so m").append(i).append("\nio m").append(i - 1).append("\nio m").append(i - 1).append("\neo h\n");
         sb.append("io m60\n");
         ReadResult r = SceneReader.read(sb.toString());
-        assertThat(r.diagnostics()).isNotEmpty().allSatisfy(d -> assertThat(d.text()).contains("over the limit"));
+        assertThat(r.diagnostics()).isEmpty();
+        assertThat(r.scene().root().placedSurfaceCount()).isEqualTo(1L << 60);
+    }
+
+    @Test
+    void placedCountsHoldAtTheLargestLongRatherThanWrap() {
+        StringBuilder sb = new StringBuilder("vv 0 0 -5 0.5 0 0\nso m0\nss 0\neo h\n");
+        for (int i = 1; i <= 70; i++) sb.append("so m").append(i).append("\nio m").append(i - 1).append("\nio m").append(i - 1).append("\neo h\n");
+        sb.append("io m70\n");
+        assertThat(SceneReader.read(sb.toString()).scene().root().placedSurfaceCount()).isEqualTo(Long.MAX_VALUE);
+    }
+
+    @Test
+    void doublingPlanesStopAtThePlaneLimitWithOneMessagePerLine() {
+        StringBuilder sb = new StringBuilder("vv 0 0 -5 0 1 0\nso m0\nps 0\neo h\n");
+        for (int i = 1; i <= 60; i++) sb.append("so m").append(i).append("\nio m").append(i - 1).append("\nio m").append(i - 1).append("\neo h\n");
+        sb.append("io m60\n");
+        ReadResult r = SceneReader.read(sb.toString());
+        assertThat(r.diagnostics()).isNotEmpty().allSatisfy(d -> assertThat(d.text()).contains("over the limit of "
+                + SceneResolver.MAX_PLACED_PLANES + " planes"));
+        assertThat(r.diagnostics()).extracting(d -> d.line()).doesNotHaveDuplicates();
         long placed = r.scene().root().placedSurfaceCount();
-        assertThat(placed).isLessThanOrEqualTo(SceneResolver.MAX_PLACED_COPIES).isGreaterThan(SceneResolver.MAX_PLACED_COPIES / 4);
+        assertThat(placed).isLessThanOrEqualTo(SceneResolver.MAX_PLACED_PLANES).isGreaterThan(SceneResolver.MAX_PLACED_PLANES / 4);
     }
 
     @Test

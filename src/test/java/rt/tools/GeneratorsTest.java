@@ -39,6 +39,28 @@ class GeneratorsTest {
     }
 
     @Test
+    void nestedPlacesFanoutToTheDepthLeavesFromLinesGrowingWithTheDepth() {
+        String text = generate("nested", "4", "3", "sphere", "7");
+        SceneGeometry g = SceneGeometry.of(read(text).scene());
+        assertThat(g.placedSphereCount()).isEqualTo(81);
+        assertThat(g.planeCount()).isEqualTo(1);
+        assertThat(generate("nested", "4", "3", "sphere", "7")).isEqualTo(text); // the seed decides it
+        String deep = generate("nested", "24", "10", "triangle");
+        assertThat(deep.lines().count()).isLessThan(1400);
+        SceneGeometry d = SceneGeometry.of(read(deep).scene());
+        assertThat(d.storedTriangleCount()).isEqualTo(1);
+        assertThat(d.placedTriangleCount()).isEqualTo(Long.MAX_VALUE);
+        assertThat(SceneGeometry.of(read(generate("nested", "24", "10", "none")).scene()).placedSphereCount()).isZero();
+    }
+
+    @Test
+    void nestedNamesABadLeaf() {
+        ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
+        assertThat(Generate.run(new String[] {"nested", "3", "2", "cube"}, new PrintStream(out), new PrintStream(err))).isEqualTo(2);
+        assertThat(err.toString()).contains("LEAF is none, sphere or triangle, not 'cube'");
+    }
+
+    @Test
     void tessellatedSphereIsClosedWithTrueNormals() {
         ReadResult r = read(generate("sphere", "5000"));
         assertThat(r.scene().root().triangles()).hasSize(1);

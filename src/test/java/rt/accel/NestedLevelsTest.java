@@ -1,0 +1,123 @@
+package rt.accel;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import rt.parse.SceneReader;
+import rt.render.RenderOptions;
+import rt.render.Renderer;
+import rt.scene.Scene;
+
+/** Models nested deep are kept as levels: bounded by the models, not the copies, and every level is searched. */
+class NestedLevelsTest {
+    /**
+     * m0 = {@code leaf}; m1..m{depth} each {@code fanout} copies of the one before, scaled by
+     * 0.45, the first unmoved and the others a unit away in the xy plane (so the z axis meets
+     * only the chain of first copies, down to a leaf at the origin); one copy of m{depth} in
+     * the scene, seen down the z axis.
+     */
+    static String nested(int depth, int fanout, String leaf) {
+        StringBuilder b = new StringBuilder("vv 0 0 8 0 0 -1\ncc 0\nvv 0 0 0 1 0 0\nvv -1 -1 0 0 0 1\nvv 1 -1 0 0 0 1\nvv 0 1 0 0 0 1\n");
+        b.append("so m0\n").append(leaf).append("eo h\n");
+        for (int k = 1; k <= depth; k++) {
+            b.append("so m").append(k).append('\n');
+            for (int c = 0; c < fanout; c++) {
+                double a = Math.toRadians(40 * c); // the others a unit away in the xy plane, clear of the z axis
+                b.append("ix\ntx ").append(c == 0 ? 0 : Math.cos(a)).append(' ').append(c == 0 ? 0 : Math.sin(a)).append(" 0\n");
+                b.append("hx 0.45 0 0 0 0 0.45 0 0 0 0 0.45 0\nio m").append(k - 1).append('\n');
+            }
+            b.append("eo h\n");
+        }
+        return b.append("ix\nio m").append(depth).append('\n').toString();
+    }
+
+    static Scene read(String text) {
+        var r = SceneReader.read(text);
+        assertThat(r.diagnostics()).isEmpty();
+        return r.scene();
+    }
+
+    @Test
+    @Timeout(20)
+    void tenCopiesNested24DeepAre25LevelsNotTenToThe24Spheres() {
+        SceneGeometry g = SceneGeometry.of(read(nested(24, 10, "ss 1\n")));
+        assertThat(g.levelCount()).isBetween(20, 25);
+        assertThat(g.levelHeight()).isBetween(20, 25);
+        assertThat(g.placedSphereCount()).isEqualTo(Long.MAX_VALUE); // 10²⁴, held at the largest long
+        assertThat(g.sphereCount()).isZero();
+        // a ray down the axis meets the unmoved chain of first copies: the leaf at the origin, scaled by 0.45²⁴
+        Intersector x = new Intersector(g, Intersector.accelerate(g));
+        Hit h = new Hit();
+        assertThat(x.nearest(0, 0, 8, 0, 0, -1, 0, Double.POSITIVE_INFINITY, h)).isTrue();
+        assertThat(h.kind).isEqualTo(Hit.SPHERE);
+        assertThat(h.depth).isGreaterThan(20);
+        assertThat(h.t).isCloseTo(8 - Math.pow(0.45, 24), org.assertj.core.data.Offset.offset(1e-12));
+        assertThat(x.occluded(0, 0, 8, 0, 0, -1, 0, 9)).isTrue();
+        assertThat(x.occluded(0, 0, 8, 0, 0, -1, 0, 7.999)).as("nothing before the leaf").isFalse();
+        assertThat(x.occluded(0, 3, 8, 0, 0, -1, 0, 9)).as("beside the cloud").isFalse();
+    }
+
+    @Test
+    @Timeout(20)
+    void modelsOfNothingNestedDeepPlaceNothingAndAreNeverWalked() {
+        Scene s = read(nested(40, 10, ""));
+        SceneGeometry g = SceneGeometry.of(s);
+        assertThat(g.placedSphereCount()).isZero();
+        assertThat(g.levelCount()).isZero();
+        assertThat(new Renderer(s, RenderOptions.defaults().withSize(16, 16)).nothingToHit()).isTrue();
+    }
+
+    @Test
+    @Timeout(20)
+    void aTriangleNested24DeepIsOneMeshPlacedThroughTheLevels() {
+        SceneGeometry g = SceneGeometry.of(read(nested(24, 10, "ts 2 3 4\n")));
+        assertThat(g.storedTriangleCount()).isEqualTo(1);
+        assertThat(g.meshCount()).isEqualTo(1);
+        Intersector x = new Intersector(g, Intersector.accelerate(g));
+        Hit h = new Hit();
+        assertThat(x.nearest(0, 0, 8, 0, 0, -1, 0, Double.POSITIVE_INFINITY, h)).isTrue();
+        assertThat(h.kind).isEqualTo(Hit.TRIANGLE);
+        double[] n = new double[12];
+        g.triangleNormals(h, n);
+        assertThat(n[2]).isCloseTo(1, org.assertj.core.data.Offset.offset(1e-12)); // the facet faces +z through every level
+    }
+
+    @Test
+    void theHitsSourceNamesEveryIoLineThatPlacedIt() {
+        String text = nested(6, 3, "ss 1\n");
+        SceneGeometry g = SceneGeometry.withProvenance(read(text), 0, 0);
+        assertThat(g.levelCount()).isEqualTo(7);
+        Intersector x = new Intersector(g, Intersector.accelerate(g));
+        Hit h = new Hit();
+        assertThat(x.nearest(0, 0, 8, 0, 0, -1, 0, Double.POSITIVE_INFINITY, h)).isTrue();
+        Provenance.Source src = g.provenance().of(h);
+        // the first io of each model (the unmoved copies), outermost first, after the scene's own
+        List<Integer> expected = new ArrayList<>();
+        String[] lines = text.split("\n");
+        for (int i = lines.length - 1; i >= 0; i--) if (lines[i].equals("io m6")) { expected.add(i + 1); break; }
+        for (int k = 6; k >= 1; k--) {
+            int so = -1;
+            for (int i = 0; i < lines.length; i++) if (lines[i].equals("so m" + k)) so = i;
+            for (int i = so; ; i++) if (lines[i].equals("io m" + (k - 1))) { expected.add(i + 1); break; }
+        }
+        assertThat(src.type()).isEqualTo("ss");
+        assertThat(src.placedBy()).extracting(Provenance.Placed::line).containsExactlyElementsOf(expected);
+        assertThat(src.placedBy()).extracting(Provenance.Placed::model).containsExactly("m6", "m5", "m4", "m3", "m2", "m1", "m0");
+    }
+
+    @Test
+    void planesInNestedModelsAreCopiedIntoTheWorldOncePerPlacement() {
+        // a plane and a sphere in m0, m1 = 3 copies, m2 = 3 copies of m1: 9 planes in the world, the spheres in levels
+        String text = "vv 0 0 8 0 0 -1\ncc 0\nvv 0 0 0 1 0 0\nvv 0 -5 0 0 1 0\nso m0\nss 1\nps 2\neo h\n"
+                + "so m1\ntx 1 0 0\nio m0\ntx 1 0 0\nio m0\ntx 1 0 0\nio m0\neo h\nso m2\nix\ntx 0 1 0\nio m1\ntx 0 1 0\nio m1\ntx 0 1 0\nio m1\neo h\nix\nio m2\n";
+        SceneGeometry nested = SceneGeometry.of(read(text), 0, 0), flat = SceneGeometry.of(read(text));
+        assertThat(nested.planeCount()).isEqualTo(9).isEqualTo(flat.planeCount());
+        assertThat(nested.placedSphereCount()).isEqualTo(9).isEqualTo(flat.placedSphereCount());
+        assertThat(nested.sphereCount()).isZero();
+        assertThat(nested.levelCount()).isEqualTo(3);
+        for (int i = 0; i < 6 * 9; i++) assertThat(nested.planes[i]).isEqualTo(flat.planes[i]);
+    }
+}
