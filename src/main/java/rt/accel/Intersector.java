@@ -49,6 +49,17 @@ public final class Intersector {
      * the box tests' set-up (three divisions per level entered).
      */
     static final int LINEAR_LEVEL = 16;
+    /**
+     * A query enters at most this many child instances. Copies that a ray cannot tell apart
+     * — 2^k of them placed within rounding of each other, or all overlapping — would
+     * otherwise make one ray's search exponential in the nesting. A cloud of 10²⁴ distinct
+     * copies (`rt generate nested 24 10 sphere` and `triangle`) takes at most about 2 300,
+     * and its pictures (512², both modes, 4 samples) are the same with a bound of 4096: this
+     * one changes no picture of copies that can be told apart, and bounds the others' time.
+     */
+    public static final long LEVEL_BUDGET = 1 << 13;
+    /** Child instances entered by the current query; queries that ran out of {@link #LEVEL_BUDGET}. */
+    private long entered, abandoned;
 
     // the current ray and its precomputed forms, each made when first needed: the slab tests'
     // reciprocals and near-child signs (boxReady), the watertight test's shear (shearReady)
@@ -203,6 +214,7 @@ public final class Intersector {
      * as they are for {@link #leaveLevel}, and makes the child's level the current one.
      */
     private void enterLevel(int c) {
+        entered++;
 
         SceneGeometry parent = g;
         final double[] s = savedRay;
@@ -291,6 +303,10 @@ public final class Intersector {
             child[k] = c;
         }
         for (int k = at, end = at + n; k < end && entry[k] <= best; k++) {
+            if (entered >= LEVEL_BUDGET) {
+                entered = LEVEL_BUDGET + 1;
+                return;
+            }
             enterLevel(child[k]);
             nearestInLevel(tMin, base);
             leaveLevel();
@@ -338,6 +354,7 @@ public final class Intersector {
         best = tMax;
         found = false;
         out = hit;
+        entered = 0;
         nearestInLevel(tMin, 0);
         for (int i = 0; i < g.planeCount; i++) {
             double t = plane(i, tMin, best);
@@ -351,6 +368,7 @@ public final class Intersector {
             }
         }
         out = null;
+        if (entered > LEVEL_BUDGET) abandoned++;
         if (found && hit.depth > 0) world.completeNested(hit);
         return found;
     }
@@ -441,6 +459,8 @@ public final class Intersector {
             }
         } else if ((p -= g.sphereCount) < g.instanceCount) {
             nearestInInstance(p, tMin, sp);
+        } else if (entered >= LEVEL_BUDGET) {
+            entered = LEVEL_BUDGET + 1; // gave up: counted once the query ends
         } else if (meetsChildBall(p -= g.instanceCount, tMin, best)) {
             enterLevel(p);
             nearestInLevel(tMin, sp);
@@ -526,8 +546,18 @@ public final class Intersector {
             double tMin, double tMax) {
         begin(ox, oy, oz, dx, dy, dz);
         for (int i = 0; i < g.planeCount; i++) if (plane(i, tMin, tMax) < tMax) return true;
-        return search(tMin, tMax, 0);
+        entered = 0;
+        boolean occluded = search(tMin, tMax, 0);
+        if (entered > LEVEL_BUDGET) abandoned++;
+        return occluded;
     }
+
+    /**
+     * Queries so far that gave up after {@link #LEVEL_BUDGET} child instances: they kept the
+     * nearest hit (or the occluder) found by then. None in a scene whose copies a ray can
+     * tell apart; the renderer says so where there are any.
+     */
+    public long abandonedQueries() { return abandoned; }
 
     /** The search for any occluder of the current ray in (tMin, tMax) in the current level, planes aside, its stack above base. */
     private boolean search(double tMin, double tMax, int base) {
@@ -575,6 +605,10 @@ public final class Intersector {
         int inst = p - g.sphereCount;
         if (inst >= g.instanceCount) {
             int c = inst - g.instanceCount;
+            if (entered >= LEVEL_BUDGET) {
+                entered = LEVEL_BUDGET + 1; // gave up: counted once the query ends
+                return false;
+            }
             if (!meetsChildBall(c, tMin, tMax)) return false;
             enterLevel(c);
             boolean hit = search(tMin, tMax, sp);

@@ -787,8 +787,16 @@ public final class SceneGeometry {
             }
         }
 
+        /** The child instances placed so far, by level and transform: a second, identical one places nothing new. */
+        private final java.util.Set<List<Object>> children = new java.util.HashSet<>();
+
         void child(int level, Affine toParent) {
             if (toParent.isSingular()) return; // flattened to nothing visible
+            // The same level under the same transform places the same surfaces in the same
+            // places, which a ray meets at the same t, where the first placed wins: the copy
+            // adds nothing to the picture, but models that each place the one before twice
+            // would make 2^k coincident copies that every ray through them must search.
+            if (!children.add(List.of(level, toParent))) return;
             if (childLevel.length == nChild) {
                 int cap = 2 * nChild;
                 childLevel = Arrays.copyOf(childLevel, cap);

@@ -329,6 +329,12 @@ public final class Main implements Callable<Integer> {
             err.println(prefix + "cannot write the image" + (target == null ? "" : " to " + target) + ": " + e.getMessage());
             return ExitCode.IO;
         }
+        long abandoned = renderer.lastStats().abandoned();
+        if (abandoned > 0) {
+            err.println(prefix + "warning: " + abandoned + " rays stopped after " + rt.accel.Intersector.LEVEL_BUDGET
+                    + " nested model instances each and kept the nearest surface found by then: the scene's models"
+                    + " place copies that a ray cannot tell apart (overlapping, or closer together than rounding)");
+        }
         if (stats) {
             RayStats r = renderer.lastStats();
             err.printf("%s%d lines read in %.1f ms (%.1f MB, %.1f MB/s)%n", prefix, lines, readNanos / 1e6, inputBytes / 1e6,

@@ -145,7 +145,7 @@ final class AdaptiveSampler {
     /** The rays cast so far. */
     RayStats stats() {
         RayStats s = new RayStats(0, 0, 0);
-        for (Tracer t : tracers) if (t != null) s = s.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
+        for (Tracer t : tracers) if (t != null) s = s.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays, t.isect.abandonedQueries()));
         return s;
     }
 

@@ -150,7 +150,7 @@ public final class Renderer {
         AtomicInteger done = queue.done;
         if (cancelled.getAsBoolean() && done.get() < tiles) return null;
         RayStats stats = new RayStats(0, 0, 0);
-        for (Tracer t : tracers) stats = stats.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays));
+        for (Tracer t : tracers) stats = stats.plus(new RayStats(t.primaryRays, t.shadowRays, t.reflectionRays, t.isect.abandonedQueries()));
         lastStats = stats;
         return new Image(width, height, rgb);
     }

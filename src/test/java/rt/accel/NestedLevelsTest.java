@@ -120,4 +120,38 @@ class NestedLevelsTest {
         assertThat(nested.levelCount()).isEqualTo(3);
         for (int i = 0; i < 6 * 9; i++) assertThat(nested.planes[i]).isEqualTo(flat.planes[i]);
     }
+
+    /** m_k places m_{k−1} twice, moved by {@code step} (0: the same place). */
+    static String doubling(int depth, double step) {
+        StringBuilder b = new StringBuilder("vv 0 0 5 0 0 -1\ncc 0\nvv 0 0 0 1 0 0\nso m0\nss 1\neo h\n");
+        for (int k = 1; k <= depth; k++) b.append("so m").append(k).append("\nix\nio m").append(k - 1).append("\ntx ").append(step)
+                .append(" 0 0\nio m").append(k - 1).append("\neo h\n");
+        return b.append("ix\nio m").append(depth).append('\n').toString();
+    }
+
+    @Test
+    @Timeout(20)
+    void identicalCopiesPlacedTwiceAThousandLevelsDeepAreOneCopyAndOneRayFindsIt() {
+        SceneGeometry g = SceneGeometry.of(read(doubling(999, 0)));
+        assertThat(g.levelHeight()).isGreaterThan(900); // one child per level, identical twins dropped
+        assertThat(g.placedSphereCount()).isLessThanOrEqualTo(128);
+        Intersector x = new Intersector(g, Intersector.accelerate(g));
+        Hit h = new Hit();
+        assertThat(x.nearest(0, 0, 5, 0, 0, -1, 0, Double.POSITIVE_INFINITY, h)).isTrue();
+        assertThat(h.t).isEqualTo(4.0);
+        assertThat(x.abandonedQueries()).isZero();
+    }
+
+    @Test
+    @Timeout(20)
+    void copiesARayCannotTellApartCostABoundedSearchThatSaysItGaveUp() {
+        // 2^30 spheres within 0.03 of each other: every ray through them would search them all
+        SceneGeometry g = SceneGeometry.of(read(doubling(30, 0.001)));
+        Intersector x = new Intersector(g, Intersector.accelerate(g));
+        Hit h = new Hit();
+        assertThat(x.nearest(0, 0, 5, 0, 0, -1, 0, Double.POSITIVE_INFINITY, h)).isTrue();
+        assertThat(h.t).isCloseTo(4.0, org.assertj.core.data.Offset.offset(1e-9));
+        assertThat(x.occluded(0, 0, 5, 0, 0, -1, 0, 10)).isTrue();
+        assertThat(x.abandonedQueries()).isBetween(1L, 2L);
+    }
 }

@@ -62,6 +62,19 @@ class HostileCliTest {
     }
 
     @Test
+    @org.junit.jupiter.api.Timeout(60)
+    void raysThatGiveUpOnCopiesTheyCannotTellApartAreReported() throws IOException {
+        StringBuilder b = new StringBuilder("vv 0 0 5 0 0 -1\ncc 0\nvv 0 0 0 1 0 0\nso m0\nss 1\neo h\n");
+        for (int k = 1; k <= 30; k++) b.append("so m").append(k).append("\nix\nio m").append(k - 1).append("\ntx 0.001 0 0\nio m")
+                .append(k - 1).append("\neo h\n");
+        Run r = run(b.append("ix\nio m30\n").toString());
+        assertThat(r.code()).isZero();
+        assertThat(r.err()).matches("rt: warning: \\d+ rays stopped after " + rt.accel.Intersector.LEVEL_BUDGET
+                + " nested model instances each and kept the nearest surface found by then: .*\\R");
+        assertThat(Files.size(r.out())).isGreaterThan(0);
+    }
+
+    @Test
     void strictRefusesAnInputWithDiagnosticsAndWritesNoImage() throws IOException {
         Run r = run(BAD, "--strict");
         assertThat(r.code()).isEqualTo(ExitCode.INPUT_REJECTED).isEqualTo(1);
