@@ -48,6 +48,32 @@ class HostileCliTest {
     static final String GOOD = "vv 0 0 -5 1 0 0\nss 0\nvv 0 5 0 0 0 0\npl 1 1\n";
     static final String BAD = GOOD + "zz what\nss 99\nvv 1 2 NaN 0 0 0\n";
 
+    /** Models nested 24 deep, ten copies each (10²⁴ leaves from some 1250 lines): rendered, exit 0, no message. */
+    @org.junit.jupiter.params.ParameterizedTest
+    @org.junit.jupiter.params.provider.ValueSource(strings = {"none", "sphere", "triangle"})
+    @org.junit.jupiter.api.Timeout(60)
+    void deeplyNestedModelsRenderWithoutAMessage(String leaf) throws IOException {
+        ByteArrayOutputStream scene = new ByteArrayOutputStream();
+        assertThat(rt.tools.Generate.run(new String[] {"nested", "24", "10", leaf}, new PrintStream(scene), System.err, "generate")).isZero();
+        Run r = run(scene.toByteArray(), "--strict");
+        assertThat(r.code()).isZero();
+        assertThat(r.err()).isEmpty();
+        assertThat(Files.size(r.out())).isGreaterThan(0);
+    }
+
+    @Test
+    @org.junit.jupiter.api.Timeout(60)
+    void raysThatGiveUpOnCopiesTheyCannotTellApartAreReported() throws IOException {
+        StringBuilder b = new StringBuilder("vv 0 0 5 0 0 -1\ncc 0\nvv 0 0 0 1 0 0\nso m0\nss 1\neo h\n");
+        for (int k = 1; k <= 30; k++) b.append("so m").append(k).append("\nix\nio m").append(k - 1).append("\ntx 0.001 0 0\nio m")
+                .append(k - 1).append("\neo h\n");
+        Run r = run(b.append("ix\nio m30\n").toString());
+        assertThat(r.code()).isZero();
+        assertThat(r.err()).matches("rt: warning: \\d+ rays stopped after " + rt.accel.Intersector.LEVEL_BUDGET
+                + " nested model instances each and kept the nearest surface found by then: .*\\R");
+        assertThat(Files.size(r.out())).isGreaterThan(0);
+    }
+
     @Test
     void strictRefusesAnInputWithDiagnosticsAndWritesNoImage() throws IOException {
         Run r = run(BAD, "--strict");
