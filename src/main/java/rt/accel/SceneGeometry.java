@@ -204,16 +204,47 @@ public final class SceneGeometry {
         return box;
     }
 
-    /** A ball about the centre of {@link #levelBox} holding every bounded primitive's ball. */
+    /**
+     * A small ball holding every bounded primitive's ball: from the centre of
+     * {@link #levelBox}, the centre walks towards the farthest ball by a shrinking step
+     * (Bădoiu and Clarkson 2003, an approximation of the smallest enclosing ball), and the
+     * radius is then what covers all from the best centre found.
+     */
     private double[] ball() {
-        double cx = 0.5 * (levelBox[0] + levelBox[3]), cy = 0.5 * (levelBox[1] + levelBox[4]), cz = 0.5 * (levelBox[2] + levelBox[5]);
-        double r = 0;
-        double[] b = new double[4];
-        for (int i = 0, n = boundedCount(); i < n; i++) {
+        int n = boundedCount();
+        double[] balls = new double[4 * n], b = new double[4];
+        for (int i = 0; i < n; i++) {
             primitiveBall(i, b);
-            r = Math.max(r, Math.sqrt(sq(b[0] - cx) + sq(b[1] - cy) + sq(b[2] - cz)) + b[3]);
+            System.arraycopy(b, 0, balls, 4 * i, 4);
         }
-        return new double[] {cx, cy, cz, r * (1 + 1e-9)};
+        double cx = 0.5 * (levelBox[0] + levelBox[3]), cy = 0.5 * (levelBox[1] + levelBox[4]), cz = 0.5 * (levelBox[2] + levelBox[5]);
+        double bestR = Double.POSITIVE_INFINITY, bx = cx, by = cy, bz = cz;
+        for (int step = 1; step <= 64; step++) {
+            double r = 0;
+            int far = 0;
+            for (int i = 0; i < n; i++) {
+                double d = Math.sqrt(sq(balls[4 * i] - cx) + sq(balls[4 * i + 1] - cy) + sq(balls[4 * i + 2] - cz)) + balls[4 * i + 3];
+                if (d > r) {
+                    r = d;
+                    far = i;
+                }
+            }
+            if (r < bestR) {
+                bestR = r;
+                bx = cx;
+                by = cy;
+                bz = cz;
+            }
+            // towards the far ball's far side: the point of it farthest from the centre
+            double fx = balls[4 * far] - cx, fy = balls[4 * far + 1] - cy, fz = balls[4 * far + 2] - cz;
+            double len = Math.sqrt(fx * fx + fy * fy + fz * fz);
+            double reach = len == 0 ? 0 : (len + balls[4 * far + 3]) / len;
+            double w = 1.0 / (step + 1);
+            cx += w * fx * reach;
+            cy += w * fy * reach;
+            cz += w * fz * reach;
+        }
+        return new double[] {bx, by, bz, bestR * (1 + 1e-9)};
     }
 
     /** A ball holding primitive id of this level, in this level's space (centre, radius) into b[0..3]. */
