@@ -193,8 +193,11 @@ public final class Intersector {
         sox = ox; soy = oy; soz = oz; sdx = dx; sdy = dy; sdz = dz; sdd = dd; six = ix; siy = iy; siz = iz;
         skx = kx; sky = ky; skz = kz; sokx = okx; soky = oky; sokz = okz; sshx = shx; sshy = shy; sshz = shz;
         snearSigns = nearSigns; sboxReady = boxReady; sshearReady = shearReady;
-        final double[] w = g.worldToInstance;
-        int o = 12 * inst;
+        beginMapped(g.worldToInstance, 12 * inst);
+    }
+
+    /** Makes the current ray's image under the affine map w[o..o+11] the current ray. */
+    private void beginMapped(double[] w, int o) {
         begin(w[o] * ox + w[o + 1] * oy + w[o + 2] * oz + w[o + 3],
                 w[o + 4] * ox + w[o + 5] * oy + w[o + 6] * oz + w[o + 7],
                 w[o + 8] * ox + w[o + 9] * oy + w[o + 10] * oz + w[o + 11],
@@ -228,16 +231,7 @@ public final class Intersector {
         u[q + 4] = (boxReady ? 1 : 0) | (shearReady ? 2 : 0);
         savedLevel[depth] = parent;
         path[depth++] = c;
-        if (!parent.childIdentity[c]) {
-            final double[] w = parent.parentToChild;
-            int k = 12 * c;
-            begin(w[k] * ox + w[k + 1] * oy + w[k + 2] * oz + w[k + 3],
-                    w[k + 4] * ox + w[k + 5] * oy + w[k + 6] * oz + w[k + 7],
-                    w[k + 8] * ox + w[k + 9] * oy + w[k + 10] * oz + w[k + 11],
-                    w[k] * dx + w[k + 1] * dy + w[k + 2] * dz,
-                    w[k + 4] * dx + w[k + 5] * dy + w[k + 6] * dz,
-                    w[k + 8] * dx + w[k + 9] * dy + w[k + 10] * dz);
-        }
+        if (!parent.childIdentity[c]) beginMapped(parent.parentToChild, 12 * c);
         g = parent.childLevel[c];
         top = levelTop[g.levelId];
     }
