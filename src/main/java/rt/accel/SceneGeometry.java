@@ -136,17 +136,17 @@ public final class SceneGeometry {
         planeCount = b.nPln;
         this.materials = materials;
         this.meshes = meshes;
-        instanceCount = b.nInst;
-        instanceMesh = Arrays.copyOf(b.instMesh, b.nInst);
-        instanceToWorld = Arrays.copyOf(b.instToWorld, 12 * b.nInst);
-        worldToInstance = Arrays.copyOf(b.worldToInst, 12 * b.nInst);
-        instanceIdentity = Arrays.copyOf(b.instIdentity, b.nInst);
-        childCount = b.nChild;
+        instanceCount = b.instances.count();
+        instanceMesh = b.instances.targets();
+        instanceToWorld = b.instances.toLevel();
+        worldToInstance = b.instances.fromLevel();
+        instanceIdentity = b.instances.identities();
+        childCount = b.children.count();
         childLevel = new SceneGeometry[childCount];
-        for (int k = 0; k < childCount; k++) childLevel[k] = levels[b.childLevel[k]]; // made before this (post-order)
-        childToParent = Arrays.copyOf(b.childToParent, 12 * childCount);
-        parentToChild = Arrays.copyOf(b.parentToChild, 12 * childCount);
-        childIdentity = Arrays.copyOf(b.childIdentity, childCount);
+        for (int k = 0; k < childCount; k++) childLevel[k] = levels[b.children.target(k)]; // made before this (post-order)
+        childToParent = b.children.toLevel();
+        parentToChild = b.children.fromLevel();
+        childIdentity = b.children.identities();
         levelId = b.id;
         this.levels = levelId == 0 ? levels : null;
         if (levelId == 0) levels[0] = this;
@@ -699,7 +699,7 @@ public final class SceneGeometry {
             Builder b = new Builder(this, levels.size() + 1);
             b.add(g, Affine.IDENTITY);
             int id = -1;
-            if (b.nSph + b.nInst + b.nChild > 0) {
+            if (b.nSph + b.instances.count() + b.children.count() > 0) {
                 b.id = id = levels.size() + 1; // numbered once its children are, so children come first
                 levels.add(b);
             }
@@ -752,14 +752,7 @@ public final class SceneGeometry {
         double[] sph = new double[12 * 4], pln = new double[6 * 2];
         int[] sphMat = new int[4], plnMat = new int[2];
         int nSph, nPln;
-        int[] instMesh = new int[4];
-        double[] instToWorld = new double[48], worldToInst = new double[48];
-        boolean[] instIdentity = new boolean[4];
-        int nInst;
-        int[] childLevel = new int[2];
-        double[] childToParent = new double[24], parentToChild = new double[24];
-        boolean[] childIdentity = new boolean[2];
-        int nChild;
+        final Placements instances = new Placements(), children = new Placements();
         final Provenance provenance;
         /** With provenance: the instances that place the group being added, innermost first, from this level's root. */
         Provenance.Chain chain;
@@ -819,7 +812,7 @@ public final class SceneGeometry {
         }
 
         /** The child instances placed so far, by level and transform: a second, identical one places nothing new. */
-        private final java.util.Set<List<Object>> children = new java.util.HashSet<>();
+        private final java.util.Set<List<Object>> placedChildren = new java.util.HashSet<>();
 
         void child(int level, Affine toParent) {
             if (toParent.isSingular()) return; // flattened to nothing visible
@@ -827,36 +820,14 @@ public final class SceneGeometry {
             // places, which a ray meets at the same t, where the first placed wins: the copy
             // adds nothing to the picture, but models that each place the one before twice
             // would make 2^k coincident copies that every ray through them must search.
-            if (!children.add(List.of(level, toParent))) return;
-            if (childLevel.length == nChild) {
-                int cap = 2 * nChild;
-                childLevel = Arrays.copyOf(childLevel, cap);
-                childToParent = Arrays.copyOf(childToParent, 12 * cap);
-                parentToChild = Arrays.copyOf(parentToChild, 12 * cap);
-                childIdentity = Arrays.copyOf(childIdentity, cap);
-            }
-            boolean identity = toParent.isIdentity();
-            toParent.copyInto(childToParent, 12 * nChild);
-            (identity ? toParent : toParent.inverse()).copyInto(parentToChild, 12 * nChild);
-            childIdentity[nChild] = identity;
-            childLevel[nChild++] = level;
+            if (!placedChildren.add(List.of(level, toParent))) return;
+            children.add(level, toParent);
             if (provenance != null) provenance.childChains.add(chain);
         }
 
         void instance(int mesh, Affine toWorld) {
             if (toWorld.isSingular()) return; // flattened to nothing visible
-            if (instMesh.length == nInst) {
-                int cap = 2 * nInst;
-                instMesh = Arrays.copyOf(instMesh, cap);
-                instToWorld = Arrays.copyOf(instToWorld, 12 * cap);
-                worldToInst = Arrays.copyOf(worldToInst, 12 * cap);
-                instIdentity = Arrays.copyOf(instIdentity, cap);
-            }
-            boolean identity = toWorld.isIdentity();
-            toWorld.copyInto(instToWorld, 12 * nInst);
-            (identity ? toWorld : toWorld.inverse()).copyInto(worldToInst, 12 * nInst);
-            instIdentity[nInst] = identity;
-            instMesh[nInst++] = mesh;
+            instances.add(mesh, toWorld);
             if (provenance != null) provenance.instanceChains.add(chain);
         }
 
