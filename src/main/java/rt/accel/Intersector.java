@@ -1,5 +1,6 @@
 package rt.accel;
 
+import java.util.Arrays;
 
 /**
  * Finds where rays meet a {@link SceneGeometry}: the nearest hit, or whether anything at all
@@ -11,7 +12,9 @@ package rt.accel;
  * (the world, and every nested level: spheres, mesh instances and child instances) and each
  * mesh are searched through their BVH, or linearly when small. A ray enters a transformed
  * instance as M⁻¹o + t·M⁻¹d, so t means the same in every space; it enters a child instance
- * the same way, and the level's search runs on the stack above its parent's.
+ * the same way, and the level's search runs on the stack above its parent's; below a
+ * small level (one without a tree) the children wait in one queue, nearest ball first,
+ * whatever level they are in.
  */
 public final class Intersector {
     /**
@@ -43,19 +46,34 @@ public final class Intersector {
     /** Per level the ray is in, the child instances of a small level still to enter, by entry distance. */
     private final double[] candidateEntry;
     private final int[] candidateChild;
+    /** Whether small levels start a best-first search ({@link #nearestBestFirst}); whether one is under way. */
+    private final boolean bestFirst;
+    private boolean searching;
+    // the best-first search's small levels expanded: per node its ray (7 doubles), level, depth, the node it was entered from and by which child
+    private double[] nodeRay = new double[7 * 64];
+    private SceneGeometry[] nodeLevel = new SceneGeometry[64];
+    private int[] nodeDepth = new int[64], nodeParent = new int[64], nodeChild = new int[64];
+    private int nodeCount;
+    // its queue of child instances not yet entered: a binary min-heap by entry distance, ties by the order they were queued
+    private double[] queueEntry = new double[64];
+    private long[] queueOrder = new long[64];
+    private int[] queueNode = new int[64], queueChildOf = new int[64];
+    private int queueSize;
+    private long queued;
     /**
      * Nested levels of at most this many primitives have no tree: their children are entered
-     * nearest first ({@link #nearestInSmallLevel}), tested against balls, which need none of
-     * the box tests' set-up (three divisions per level entered).
+     * nearest ball first ({@link #nearestInSmallLevel}), tested against balls, which need none
+     * of the box tests' set-up (three divisions per level entered).
      */
     static final int LINEAR_LEVEL = 16;
     /**
      * A query enters at most this many child instances. Copies that a ray cannot tell apart
      * — 2^k of them placed within rounding of each other, or all overlapping — would
      * otherwise make one ray's search exponential in the nesting. A cloud of 10²⁴ distinct
-     * copies (`rt generate nested 24 10 sphere` and `triangle`) takes at most about 2 300,
-     * and its pictures (512², both modes, 4 samples) are the same with a bound of 4096: this
-     * one changes no picture of copies that can be told apart, and bounds the others' time.
+     * copies (`rt generate nested 24 10 sphere` and `triangle`, 512², 1 and 4 samples) takes
+     * at most 380 best first (about 2 300 when small levels were searched depth first, whose
+     * pictures were the same with a bound of 4096): this one changes no picture of copies that
+     * can be told apart, and bounds the others' time.
      */
     public static final long LEVEL_BUDGET = 1 << 13;
     /** Child instances entered by the current query; queries that ran out of {@link #LEVEL_BUDGET}. */
@@ -82,7 +100,11 @@ public final class Intersector {
     private boolean found;
     private Hit out;
 
-    public Intersector(SceneGeometry g, Bvh acc) {
+    public Intersector(SceneGeometry g, Bvh acc) { this(g, acc, true); }
+
+    /** With small levels searched best first, or (tests, benchmarks) depth first all the way. */
+    Intersector(SceneGeometry g, Bvh acc, boolean bestFirst) {
+        this.bestFirst = bestFirst;
         this.g = world = g;
         this.top = worldTop = acc == null ? null : acc.top;
         this.levelTop = acc == null ? new BvhTree[g.levelCount() + 1] : acc.levels;
@@ -263,40 +285,236 @@ public final class Intersector {
 
     /**
      * The nearest search over a level without a tree that places at most {@link #LINEAR_LEVEL}
-     * child instances: its spheres and meshes, then the children whose balls the ray meets,
-     * nearest entry first, each skipped once the nearest hit lies before its ball. A nested
-     * level is mostly a few copies of the level below, overlapping: entering the nearest copy
-     * first finds the hit that lets the others be skipped, so fewer rays go down the levels.
+     * child instances: best first from here down ({@link #nearestBestFirst}), or, inside a
+     * level with a tree that such a search entered, depth first.
      */
     private void nearestInSmallLevel(double tMin, int base) {
+        if (searching || !bestFirst) nearestInSmallLevelDepthFirst(tMin, base);
+        else nearestBestFirst(tMin, base);
+    }
+
+    /**
+     * The nearest search from a small level down: depth first until something is hit, then
+     * best first. The child instances whose balls the ray meets wait in one list, whatever
+     * level they are in. Until the first hit it is a stack, each level's children pushed
+     * nearest last, so the search runs as a depth-first one does, down to a leaf at once
+     * (ordered by entry alone, shallow big balls would all come before any deep one where
+     * the copies' balls coincide, and {@link #LEVEL_BUDGET} run out with nothing found).
+     * From the first hit on it is a queue by where the ray enters each ball, and the search
+     * ends when the nearest waiting entry lies beyond the nearest hit: a ball that begins
+     * beyond the final hit is never entered, where the depth-first order enters every ball
+     * that begins before the nearest hit found so far (in a 24-deep cloud, two thirds of
+     * those it entered began beyond the final hit). A level with a tree is searched depth
+     * first, as before.
+     */
+    private void nearestBestFirst(double tMin, int base) {
+        searching = true;
+        searchDepth = depth;
+        searchNode = 0;
+        nodeCount = 0;
+        queueSize = 0;
+        queued = 0;
+        boolean byEntry = found;
+        expand(tMin, base, newNode(-1, -1), -1, -1, byEntry);
+        while (true) {
+            if (!byEntry && found) {
+                byEntry = true;
+                heapify();
+            }
+            if (queueSize == 0) break;
+            int from, c;
+            if (byEntry) {
+                if (!(queueEntry[0] <= best)) break;
+                from = queueNode[0];
+                c = queueChildOf[0];
+                popQueue();
+            } else {
+                int k = --queueSize;
+                if (!(queueEntry[k] <= best)) continue;
+                from = queueNode[k];
+                c = queueChildOf[k];
+            }
+            if (entered >= LEVEL_BUDGET) {
+                entered = LEVEL_BUDGET + 1;
+                break;
+            }
+            // into child c of node from: its ray from the node's, as enterLevel makes it; nothing
+            // to save, as the next child taken starts from its own node
+            loadNode(from);
+            entered++;
+            searchNode = from;
+            SceneGeometry parent = g;
+            path[depth++] = c; // the path above it is filled in from the nodes' links when a hit needs it
+            if (!parent.childIdentity[c]) beginMapped(parent.parentToChild, 12 * c);
+            g = parent.childLevel[c];
+            top = levelTop[g.levelId];
+            if (top == null && g.childCount > 0 && g.childCount <= LINEAR_LEVEL) expand(tMin, base, -1, from, c, byEntry);
+            else nearestInLevel(tMin, base);
+        }
+        loadNode(0);
+        searching = false;
+    }
+
+    /** In a search of {@link #nearestBestFirst}: the node the current child was entered from, and the search's first depth. */
+    private int searchNode, searchDepth;
+
+    /** Makes node n's ray, level and depth the current ones (its set-up made again when needed). */
+    private void loadNode(int n) {
+        final double[] r = nodeRay;
+        int o = 7 * n;
+        ox = r[o]; oy = r[o + 1]; oz = r[o + 2]; dx = r[o + 3]; dy = r[o + 4]; dz = r[o + 5]; dd = r[o + 6];
+        boxReady = shearReady = false;
+        g = nodeLevel[n];
+        depth = nodeDepth[n];
+        top = depth == 0 ? worldTop : levelTop[g.levelId];
+    }
+
+    /**
+     * The current small level in a search of {@link #nearestBestFirst}: its own primitives
+     * tested, and its children whose balls the ray meets added to the list, as a heap
+     * ({@code byEntry}) or on top of the stack, nearest last. Its node is {@code me}, or
+     * (−1) made when it has a child to add, entered from node {@code parent} by child
+     * {@code child}.
+     */
+    private void expand(double tMin, int base, int me, int parent, int child, boolean byEntry) {
         final SceneGeometry lv = g;
-        final int children = lv.childCount, first = lv.sphereCount + lv.instanceCount;
-        for (int i = 0; i < first; i++) nearestPrimitive(i, tMin, base);
+        for (int i = 0, first = lv.sphereCount + lv.instanceCount; i < first; i++) nearestPrimitive(i, tMin, base);
+        final int at = LINEAR_LEVEL * depth, n = childEntries(tMin, at);
+        if (n == 0) return;
+        if (me < 0) me = newNode(parent, child);
+        if (byEntry || found) {
+            for (int k = at; k < at + n; k++) pushQueue(candidateEntry[k], me, candidateChild[k]);
+            return;
+        }
+        sortByEntry(at, at + n);
+        for (int k = at + n - 1; k >= at; k--) pushStack(candidateEntry[k], me, candidateChild[k]);
+    }
+
+    /** Sorts candidates [from, to) by entry distance, equal ones kept in child order (insertion sort: a few). */
+    private void sortByEntry(int from, int to) {
         final double[] entry = candidateEntry;
         final int[] child = candidateChild;
-        final int at = LINEAR_LEVEL * depth;
-        int n = 0;
-        final double[] b = lv.childBall;
-        final double ox = this.ox, oy = this.oy, oz = this.oz, dx = this.dx, dy = this.dy, dz = this.dz, dd = this.dd;
-        for (int c = 0; c < children; c++) {
-            // childBallEntry written out (this loop is most of a deep nested scene's work)
-            double fx = ox - b[4 * c], fy = oy - b[4 * c + 1], fz = oz - b[4 * c + 2], r2 = b[4 * c + 3];
-            double cx = fy * dz - fz * dy, cy = fz * dx - fx * dz, cz = fx * dy - fy * dx;
-            double ddr2 = dd * r2, disc = ddr2 - (cx * cx + cy * cy + cz * cz);
-            if (disc < -1e-9 * ddr2) continue;
-            double fd = fx * dx + fy * dy + fz * dz, root = Math.sqrt(Math.max(disc, 0));
-            double slack = 1e-9 * (Math.abs(fd) + root) + 1e-9 * Math.sqrt(ddr2);
-            if (!(-fd + root + slack >= tMin * dd && -fd - root - slack <= best * dd)) continue;
-            double e = Math.max(tMin, (-fd - root - slack) / dd);
-            int k = at + n++;
-            for (; k > at && entry[k - 1] > e; k--) { // insertion sort: a few candidates
+        for (int j = from + 1; j < to; j++) {
+            double e = entry[j];
+            int c = child[j], k = j;
+            for (; k > from && entry[k - 1] > e; k--) {
                 entry[k] = entry[k - 1];
                 child[k] = child[k - 1];
             }
             entry[k] = e;
             child[k] = c;
         }
-        for (int k = at, end = at + n; k < end && entry[k] <= best; k++) {
+    }
+
+    /** A node for the current level, its ray and depth as they are now. */
+    private int newNode(int parent, int child) {
+        int n = nodeCount++;
+        if (n == nodeLevel.length) {
+            int cap = 2 * n;
+            nodeRay = Arrays.copyOf(nodeRay, 7 * cap);
+            nodeLevel = Arrays.copyOf(nodeLevel, cap);
+            nodeDepth = Arrays.copyOf(nodeDepth, cap);
+            nodeParent = Arrays.copyOf(nodeParent, cap);
+            nodeChild = Arrays.copyOf(nodeChild, cap);
+        }
+        final double[] r = nodeRay;
+        int o = 7 * n;
+        r[o] = ox; r[o + 1] = oy; r[o + 2] = oz; r[o + 3] = dx; r[o + 4] = dy; r[o + 5] = dz; r[o + 6] = dd;
+        nodeLevel[n] = g;
+        nodeDepth[n] = depth;
+        nodeParent[n] = parent;
+        nodeChild[n] = child;
+        return n;
+    }
+
+    private void growQueue() {
+        int cap = 2 * queueEntry.length;
+        queueEntry = Arrays.copyOf(queueEntry, cap);
+        queueOrder = Arrays.copyOf(queueOrder, cap);
+        queueNode = Arrays.copyOf(queueNode, cap);
+        queueChildOf = Arrays.copyOf(queueChildOf, cap);
+    }
+
+    /** Onto the list as a stack (before the first hit). */
+    private void pushStack(double e, int node, int c) {
+        if (queueSize == queueEntry.length) growQueue();
+        int i = queueSize++;
+        queueEntry[i] = e;
+        queueOrder[i] = queued++;
+        queueNode[i] = node;
+        queueChildOf[i] = c;
+    }
+
+    /** Makes the stack a heap by entry (Floyd's bottom-up construction), for the search after the first hit. */
+    private void heapify() {
+        for (int i = (queueSize >>> 1) - 1; i >= 0; i--) siftDown(i, queueSize);
+    }
+
+    private void pushQueue(double e, int node, int c) {
+        if (queueSize == queueEntry.length) growQueue();
+        long order = queued++;
+        int i = queueSize++;
+        while (i > 0) {
+            int up = (i - 1) >>> 1;
+            if (!before(e, order, queueEntry[up], queueOrder[up])) break;
+            moveQueue(up, i);
+            i = up;
+        }
+        queueEntry[i] = e;
+        queueOrder[i] = order;
+        queueNode[i] = node;
+        queueChildOf[i] = c;
+    }
+
+    /** Takes the heap's first entry away. */
+    private void popQueue() {
+        int last = --queueSize;
+        if (last == 0) return;
+        moveQueue(last, 0);
+        siftDown(0, last);
+    }
+
+    /** Moves entry i of the heap [0, size) down to where it belongs. */
+    private void siftDown(int i, int size) {
+        double e = queueEntry[i];
+        long order = queueOrder[i];
+        int node = queueNode[i], c = queueChildOf[i];
+        while (true) {
+            int l = 2 * i + 1;
+            if (l >= size) break;
+            int r = l + 1, m = r < size && before(queueEntry[r], queueOrder[r], queueEntry[l], queueOrder[l]) ? r : l;
+            if (!before(queueEntry[m], queueOrder[m], e, order)) break;
+            moveQueue(m, i);
+            i = m;
+        }
+        queueEntry[i] = e;
+        queueOrder[i] = order;
+        queueNode[i] = node;
+        queueChildOf[i] = c;
+    }
+
+    private static boolean before(double e1, long o1, double e2, long o2) { return e1 < e2 || e1 == e2 && o1 < o2; }
+
+    private void moveQueue(int from, int to) {
+        queueEntry[to] = queueEntry[from];
+        queueOrder[to] = queueOrder[from];
+        queueNode[to] = queueNode[from];
+        queueChildOf[to] = queueChildOf[from];
+    }
+
+    /**
+     * {@link #nearestInSmallLevel} inside a level with a tree that a best-first search
+     * entered: its spheres and meshes, then the children whose balls the ray meets, nearest
+     * entry first, each skipped once the nearest hit lies before its ball.
+     */
+    private void nearestInSmallLevelDepthFirst(double tMin, int base) {
+        final SceneGeometry lv = g;
+        for (int i = 0, first = lv.sphereCount + lv.instanceCount; i < first; i++) nearestPrimitive(i, tMin, base);
+        final double[] entry = candidateEntry;
+        final int[] child = candidateChild;
+        final int at = LINEAR_LEVEL * depth, end = at + childEntries(tMin, at);
+        sortByEntry(at, end);
+        for (int k = at; k < end && entry[k] <= best; k++) {
             if (entered >= LEVEL_BUDGET) {
                 entered = LEVEL_BUDGET + 1;
                 return;
@@ -305,6 +523,31 @@ public final class Intersector {
             nearestInLevel(tMin, base);
             leaveLevel();
         }
+    }
+
+    /**
+     * The current level's child instances whose balls the ray may pass through within
+     * (tMin, best), in child order, with where it enters each ball ({@link #childBallEntry}'s
+     * test, written out: this loop is most of a deep nested scene's work), into
+     * candidateEntry and candidateChild from {@code at} on; returns how many.
+     */
+    private int childEntries(double tMin, int at) {
+        final double[] entry = candidateEntry, b = g.childBall;
+        final int[] child = candidateChild;
+        final double ox = this.ox, oy = this.oy, oz = this.oz, dx = this.dx, dy = this.dy, dz = this.dz, dd = this.dd;
+        int n = 0;
+        for (int c = 0, children = g.childCount; c < children; c++) {
+            double fx = ox - b[4 * c], fy = oy - b[4 * c + 1], fz = oz - b[4 * c + 2], r2 = b[4 * c + 3];
+            double cx = fy * dz - fz * dy, cy = fz * dx - fx * dz, cz = fx * dy - fy * dx;
+            double ddr2 = dd * r2, disc = ddr2 - (cx * cx + cy * cy + cz * cz);
+            if (disc < -1e-9 * ddr2) continue;
+            double fd = fx * dx + fy * dy + fz * dz, root = Math.sqrt(Math.max(disc, 0));
+            double slack = 1e-9 * (Math.abs(fd) + root) + 1e-9 * Math.sqrt(ddr2);
+            if (!(-fd + root + slack >= tMin * dd && -fd - root - slack <= best * dd)) continue;
+            entry[at + n] = Math.max(tMin, (-fd - root - slack) / dd);
+            child[at + n++] = c;
+        }
+        return n;
     }
 
     /** Back to the level above, with its ray as it was. */
@@ -327,6 +570,9 @@ public final class Intersector {
     /** Records where a hit just found lies: its depth and, below the world, the path and level. */
     private void recordLevel() {
         out.depth = depth;
+        if (searching) { // the path from the search's first level to the node the current child was entered from
+            for (int n = searchNode; nodeDepth[n] > searchDepth; n = nodeParent[n]) path[nodeDepth[n] - 1] = nodeChild[n];
+        }
         if (depth > 0) {
             if (out.path.length < depth) out.path = new int[path.length];
             System.arraycopy(path, 0, out.path, 0, depth);

@@ -34,6 +34,13 @@ class NestedLevelsTest {
         return b.append("ix\nio m").append(depth).append('\n').toString();
     }
 
+    /** What {@code rt generate ARGS} writes. */
+    static String generated(String... args) {
+        var out = new java.io.ByteArrayOutputStream();
+        assertThat(rt.tools.Generate.run(args, new java.io.PrintStream(out, true), System.err, "generate")).isZero();
+        return out.toString(java.nio.charset.StandardCharsets.UTF_8);
+    }
+
     static Scene read(String text) {
         var r = SceneReader.read(text);
         assertThat(r.diagnostics()).isEmpty();
@@ -153,5 +160,47 @@ class NestedLevelsTest {
         assertThat(h.t).isCloseTo(4.0, org.assertj.core.data.Offset.offset(1e-9));
         assertThat(x.occluded(0, 0, 5, 0, 0, -1, 0, 10)).isTrue();
         assertThat(x.abandonedQueries()).isBetween(1L, 2L);
+    }
+
+    @Test
+    @Timeout(60)
+    void bestFirstFindsTheHitsADepthFirstSearchFinds() {
+        // generated clouds (turned, overlapping copies), random rays through them
+        String[] scenes = {generated("nested", "8", "10", "sphere", "1"), generated("nested", "12", "5", "triangle", "2"),
+            generated("nested", "20", "3", "sphere", "3"), generated("nested", "24", "10", "sphere", "4")};
+        java.util.Random random = new java.util.Random(19);
+        int compared = 0;
+        for (String text : scenes) {
+            SceneGeometry g = SceneGeometry.of(read(text));
+            assertThat(g.levelCount()).isPositive();
+            Bvh acc = Intersector.accelerate(g);
+            Intersector best = new Intersector(g, acc), depth = new Intersector(g, acc, false);
+            Hit a = new Hit(), b = new Hit();
+            for (int i = 0; i < 2000; i++) {
+                // from a point on a sphere of radius 6 round the cloud towards a point inside it
+                double ox = random.nextGaussian(), oy = random.nextGaussian(), oz = random.nextGaussian();
+                double n = 6 / Math.sqrt(ox * ox + oy * oy + oz * oz);
+                double dx = random.nextDouble() - 0.5 - ox * n, dy = random.nextDouble() - 0.5 - oy * n, dz = random.nextDouble() - 0.5 - oz * n;
+                long gaveUp = best.abandonedQueries(), gaveUpDepthFirst = depth.abandonedQueries();
+                boolean found = best.nearest(ox * n, oy * n, oz * n, dx, dy, dz, 0, Double.POSITIVE_INFINITY, a);
+                boolean foundDepthFirst = depth.nearest(ox * n, oy * n, oz * n, dx, dy, dz, 0, Double.POSITIVE_INFINITY, b);
+                // best first never enters more child instances than depth first (so gives up no sooner)
+                assertThat(best.abandonedQueries() - gaveUp).isLessThanOrEqualTo(depth.abandonedQueries() - gaveUpDepthFirst);
+                if (depth.abandonedQueries() > gaveUpDepthFirst) continue; // each kept what it had found by then
+                compared++;
+                assertThat(found).as("ray %d of %s", i, text.lines().findFirst().orElse("")).isEqualTo(foundDepthFirst);
+                if (!found) continue;
+                assertThat(a.t).isEqualTo(b.t);
+                assertThat(a.kind).isEqualTo(b.kind);
+                assertThat(a.index).isEqualTo(b.index);
+                assertThat(a.depth).isEqualTo(b.depth);
+                assertThat(java.util.Arrays.copyOf(a.path, a.depth)).isEqualTo(java.util.Arrays.copyOf(b.path, b.depth));
+                assertThat(a.instance).isEqualTo(b.instance);
+                assertThat(new double[] {a.wa, a.wb, a.wc}).isEqualTo(new double[] {b.wa, b.wb, b.wc});
+                assertThat(a.sphereToUnit).isEqualTo(b.sphereToUnit);
+                assertThat(a.meshToWorld).isEqualTo(b.meshToWorld);
+            }
+        }
+        assertThat(compared).isGreaterThan(7_900);
     }
 }
