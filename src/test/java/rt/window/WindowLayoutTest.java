@@ -36,13 +36,16 @@ class WindowLayoutTest {
         Dimension alone = onEdt(() -> frame.getContentPane().getSize());
         JLabel below = new JLabel("below"), beside = new JLabel("beside the picture");
         beside.setPreferredSize(new Dimension(120, 10));
+        // one resize at a time, each confirmed before the next (see settle)
         ViewWindow.onEventThread(() -> layout[0].setBelow(below));
+        settle(() -> frame.getContentPane().getHeight() > alone.height);
         ViewWindow.onEventThread(() -> layout[0].setBeside(beside));
         settle(() -> frame.getContentPane().getWidth() == alone.width + 120);
         assertThat(onEdt(() -> view.getSize())).isEqualTo(new Dimension(200, 150));
         assertThat(onEdt(() -> frame.getContentPane().getHeight())).isGreaterThan(alone.height);
         assertThat(onEdt(() -> below.getWidth())).isEqualTo(320);
         ViewWindow.onEventThread(() -> layout[0].setBeside(null));
+        settle(() -> frame.getContentPane().getWidth() == alone.width);
         ViewWindow.onEventThread(() -> layout[0].setBelow(null));
         settle(() -> frame.getContentPane().getSize().equals(alone));
         assertThat(onEdt(() -> view.getSize())).isEqualTo(new Dimension(200, 150));
@@ -50,11 +53,14 @@ class WindowLayoutTest {
     }
 
     /**
-     * Waits (up to 5 s) for the window to reach a size: the X server confirms each resize
-     * later, and a confirmation of an earlier one can briefly undo the latest on the Java side.
+     * Waits (up to 10 s) for the window to reach a size: the X server confirms each resize
+     * later, and without a window manager a late confirmation of an earlier one can undo the
+     * latest on the Java side, for good (seen once in CI: the window left at the width of the
+     * resize before the last two, when both panels were taken away in one go). So the test
+     * resizes once at a time, each confirmed before the next.
      */
     private static void settle(java.util.function.Supplier<Boolean> reached) {
-        long end = System.nanoTime() + 5_000_000_000L;
+        long end = System.nanoTime() + 10_000_000_000L;
         while (!onEdt(reached) && System.nanoTime() < end) {
             try {
                 Thread.sleep(10);
