@@ -438,11 +438,7 @@ public final class Intersector {
     /** Onto the list as a stack (before the first hit). */
     private void pushStack(double e, int node, int c) {
         if (queueSize == queueEntry.length) growQueue();
-        int i = queueSize++;
-        queueEntry[i] = e;
-        queueOrder[i] = queued++;
-        queueNode[i] = node;
-        queueChildOf[i] = c;
+        putQueue(queueSize++, e, queued++, node, c);
     }
 
     /** Makes the stack a heap by entry (Floyd's bottom-up construction), for the search after the first hit. */
@@ -460,10 +456,7 @@ public final class Intersector {
             moveQueue(up, i);
             i = up;
         }
-        queueEntry[i] = e;
-        queueOrder[i] = order;
-        queueNode[i] = node;
-        queueChildOf[i] = c;
+        putQueue(i, e, order, node, c);
     }
 
     /** Takes the heap's first entry away. */
@@ -487,6 +480,10 @@ public final class Intersector {
             moveQueue(m, i);
             i = m;
         }
+        putQueue(i, e, order, node, c);
+    }
+
+    private void putQueue(int i, double e, long order, int node, int c) {
         queueEntry[i] = e;
         queueOrder[i] = order;
         queueNode[i] = node;
