@@ -239,9 +239,6 @@ public final class Intersector {
      * as they are for {@link #leaveLevel}, and makes the child's level the current one.
      */
     private void enterLevel(int c) {
-        entered++;
-
-        SceneGeometry parent = g;
         final double[] s = savedRay;
         int o = SAVED * depth;
         s[o] = ox; s[o + 1] = oy; s[o + 2] = oz; s[o + 3] = dx; s[o + 4] = dy; s[o + 5] = dz; s[o + 6] = dd;
@@ -251,7 +248,21 @@ public final class Intersector {
         int q = 6 * depth;
         u[q] = nearSigns; u[q + 1] = kx; u[q + 2] = ky; u[q + 3] = kz;
         u[q + 4] = (boxReady ? 1 : 0) | (shearReady ? 2 : 0);
-        savedLevel[depth] = parent;
+        savedLevel[depth] = g;
+        // intoChild(c) written out: called here, the JIT left it out of line, and a 24-deep
+        // cloud's render took 3.76 G instructions instead of 3.65 G (bench/render-instructions.sh)
+        entered++;
+        SceneGeometry parent = g;
+        path[depth++] = c;
+        if (!parent.childIdentity[c]) beginMapped(parent.parentToChild, 12 * c);
+        g = parent.childLevel[c];
+        top = levelTop[g.levelId];
+    }
+
+    /** Makes child instance c of the current level the current level, the ray mapped into its space; counts it as entered. */
+    private void intoChild(int c) {
+        entered++;
+        SceneGeometry parent = g;
         path[depth++] = c;
         if (!parent.childIdentity[c]) beginMapped(parent.parentToChild, 12 * c);
         g = parent.childLevel[c];
@@ -315,7 +326,7 @@ public final class Intersector {
         queueSize = 0;
         queued = 0;
         boolean byEntry = found;
-        expand(tMin, base, newNode(-1, -1), -1, -1, byEntry);
+        expand(tMin, base, newNode(-1, -1), -1, -1);
         while (true) {
             if (!byEntry && found) {
                 byEntry = true;
@@ -338,17 +349,12 @@ public final class Intersector {
                 entered = LEVEL_BUDGET + 1;
                 break;
             }
-            // into child c of node from: its ray from the node's, as enterLevel makes it; nothing
-            // to save, as the next child taken starts from its own node
+            // into child c of node from, with nothing saved: the next child taken starts from its
+            // own node; the path above the node is filled in from the links when a hit needs it
             loadNode(from);
-            entered++;
             searchNode = from;
-            SceneGeometry parent = g;
-            path[depth++] = c; // the path above it is filled in from the nodes' links when a hit needs it
-            if (!parent.childIdentity[c]) beginMapped(parent.parentToChild, 12 * c);
-            g = parent.childLevel[c];
-            top = levelTop[g.levelId];
-            if (top == null && g.childCount > 0 && g.childCount <= LINEAR_LEVEL) expand(tMin, base, -1, from, c, byEntry);
+            intoChild(c);
+            if (top == null && g.childCount > 0 && g.childCount <= LINEAR_LEVEL) expand(tMin, base, -1, from, c);
             else nearestInLevel(tMin, base);
         }
         loadNode(0);
@@ -371,18 +377,18 @@ public final class Intersector {
 
     /**
      * The current small level in a search of {@link #nearestBestFirst}: its own primitives
-     * tested, and its children whose balls the ray meets added to the list, as a heap
-     * ({@code byEntry}) or on top of the stack, nearest last. Its node is {@code me}, or
+     * tested, and its children whose balls the ray meets added to the list: to the heap once
+     * something is hit, else on top of the stack, nearest last. Its node is {@code me}, or
      * (−1) made when it has a child to add, entered from node {@code parent} by child
      * {@code child}.
      */
-    private void expand(double tMin, int base, int me, int parent, int child, boolean byEntry) {
+    private void expand(double tMin, int base, int me, int parent, int child) {
         final SceneGeometry lv = g;
         for (int i = 0, first = lv.sphereCount + lv.instanceCount; i < first; i++) nearestPrimitive(i, tMin, base);
         final int at = LINEAR_LEVEL * depth, n = childEntries(tMin, at);
         if (n == 0) return;
         if (me < 0) me = newNode(parent, child);
-        if (byEntry || found) {
+        if (found) { // the list is a heap from now on (nearestBestFirst heapifies it if it was a stack)
             for (int k = at; k < at + n; k++) pushQueue(candidateEntry[k], me, candidateChild[k]);
             return;
         }
