@@ -54,10 +54,12 @@ public final class Intersector {
     private SceneGeometry[] nodeLevel = new SceneGeometry[64];
     private int[] nodeDepth = new int[64], nodeParent = new int[64], nodeChild = new int[64];
     private int nodeCount;
-    // its queue of child instances not yet entered: a binary min-heap by entry distance, ties by the order they were queued
-    private double[] queueEntry = new double[64];
-    private long[] queueOrder = new long[64];
-    private int[] queueNode = new int[64], queueChildOf = new int[64];
+    // its list of child instances not yet entered, two longs each (one cache line for both,
+    // where four arrays took four): the entry distance as an ordered key ({@link #key}), and
+    // the order it was queued in, the node it was found from and which child (order << 32 |
+    // node << 4 | child: under 2^28 nodes and 16 children, as the budget and LINEAR_LEVEL
+    // bound them); a binary min-heap by entry, ties by the order queued (a stack in a second start until its first hit)
+    private long[] queue = new long[2 * 64];
     private int queueSize;
     private long queued;
     /**
@@ -67,15 +69,18 @@ public final class Intersector {
      */
     static final int LINEAR_LEVEL = 16;
     /**
-     * A query enters at most this many child instances. Copies that a ray cannot tell apart
-     * — 2^k of them placed within rounding of each other, or all overlapping — would
-     * otherwise make one ray's search exponential in the nesting. A cloud of 10²⁴ distinct
-     * copies (`rt generate nested 24 10 sphere` and `triangle`, 512², 1 and 4 samples) takes
-     * at most 380 best first (about 2 300 when small levels were searched depth first, whose
-     * pictures were the same with a bound of 4096): this one changes no picture of copies that
-     * can be told apart, and bounds the others' time.
+     * A query enters at most this many child instances (and the {@link #DIVE_AFTER} of a
+     * best-first start that found nothing). Copies that a ray cannot tell apart — 2^k of them
+     * placed within rounding of each other, or all overlapping — would otherwise make one
+     * ray's search exponential in the nesting. A cloud of 10²⁴ distinct copies (`rt generate
+     * nested 24 10 sphere` and `triangle`, 512², 1 and 4 samples) takes at most 301 best first
+     * (380 when the search went depth first until its first hit, about 2 300 depth first all
+     * the way, whose pictures were the same with a bound of 4096): this one changes no
+     * picture of copies that can be told apart, and bounds the others' time.
      */
     public static final long LEVEL_BUDGET = 1 << 13;
+    /** A best-first search that has entered this many child instances with nothing hit starts again depth first ({@link #nearestBestFirst}). */
+    static final long DIVE_AFTER = 1 << 10;
     /** Child instances entered by the current query; queries that ran out of {@link #LEVEL_BUDGET}. */
     private long entered, abandoned;
 
@@ -305,18 +310,24 @@ public final class Intersector {
     }
 
     /**
-     * The nearest search from a small level down: depth first until something is hit, then
-     * best first. The child instances whose balls the ray meets wait in one list, whatever
-     * level they are in. Until the first hit it is a stack, each level's children pushed
-     * nearest last, so the search runs as a depth-first one does, down to a leaf at once
-     * (ordered by entry alone, shallow big balls would all come before any deep one where
-     * the copies' balls coincide, and {@link #LEVEL_BUDGET} run out with nothing found).
-     * From the first hit on it is a queue by where the ray enters each ball, and the search
-     * ends when the nearest waiting entry lies beyond the nearest hit: a ball that begins
-     * beyond the final hit is never entered, where the depth-first order enters every ball
-     * that begins before the nearest hit found so far (in a 24-deep cloud, two thirds of
-     * those it entered began beyond the final hit). A level with a tree is searched depth
-     * first, as before.
+     * The nearest search from a small level down, best first. The child instances whose
+     * balls the ray meets wait in one list, whatever level they are in, a queue by where the
+     * ray enters each ball, and the search ends when the nearest waiting entry lies beyond
+     * the nearest hit: no ball that begins beyond the final hit is entered, which is the
+     * fewest a search by balls can enter. In the 24-deep cloud of `rt generate nested 24 10
+     * sphere` at 512², nearest queries entered 5.48 M child instances this way, 7.33 M when
+     * the search went depth first until its first hit, and 15.2 M depth first all the way
+     * (which enters every ball that begins before the nearest hit found so far).
+     *
+     * <p>Where copies' balls coincide (2^k copies a ray cannot tell apart), ordering by entry
+     * alone takes all the shallow big balls before any deep one, and {@link #LEVEL_BUDGET}
+     * would run out with nothing found. So a search that has entered {@link #DIVE_AFTER}
+     * with nothing hit starts again from its first level, with what it entered not counted:
+     * the list is then a stack until the first hit, each level's children pushed nearest
+     * last, so it runs down to a leaf at once as a depth-first search does, and from that hit
+     * on a queue again. No query of the 24-deep clouds (1 and 4 samples) starts again; each
+     * query of the 30-deep doubling in NestedLevelsTest does, and finds what the depth-first
+     * start found. A level with a tree is searched depth first.
      */
     private void nearestBestFirst(double tMin, int base) {
         searching = true;
@@ -325,37 +336,56 @@ public final class Intersector {
         nodeCount = 0;
         queueSize = 0;
         queued = 0;
-        boolean byEntry = found;
-        expand(tMin, base, newNode(-1, -1), -1, -1);
+        byEntry = true;
+        final long enteredBefore = entered;
+        int c = expand(tMin, base, newNode(-1, -1), -1, -1);
         while (true) {
-            if (!byEntry && found) {
-                byEntry = true;
-                heapify();
-            }
-            if (queueSize == 0) break;
-            int from, c;
-            if (byEntry) {
-                if (!(queueEntry[0] <= best)) break;
-                from = queueNode[0];
-                c = queueChildOf[0];
-                popQueue();
-            } else {
-                int k = --queueSize;
-                if (!(queueEntry[k] <= best)) continue;
-                from = queueNode[k];
-                c = queueChildOf[k];
+            if (c < 0) { // nothing to go down into at once: the list's next child, if any may lie before the nearest hit
+                if (!byEntry && found) {
+                    byEntry = true;
+                    heapify();
+                } else if (byEntry && !found && entered - enteredBefore >= DIVE_AFTER) {
+                    // nothing hit yet: start again, depth first until the first hit, and count
+                    // only what this second start enters against the budget
+                    entered = enteredBefore;
+                    nodeCount = 1;
+                    queueSize = 0;
+                    queued = 0;
+                    byEntry = false;
+                    loadNode(0);
+                    searchNode = 0;
+                    c = expand(tMin, base, 0, -1, -1);
+                    continue;
+                }
+                if (queueSize == 0) break;
+                int from;
+                if (byEntry) {
+                    if (!(entryOf(queue[0]) <= best)) break;
+                    from = nodeOf(queue[1]);
+                    c = childOf(queue[1]);
+                    popQueue();
+                } else {
+                    int k = --queueSize;
+                    if (!(entryOf(queue[2 * k]) <= best)) continue;
+                    from = nodeOf(queue[2 * k + 1]);
+                    c = childOf(queue[2 * k + 1]);
+                }
+                // the next child taken starts from its own node; the path above the node is
+                // filled in from the links when a hit needs it
+                loadNode(from);
+                searchNode = from;
             }
             if (entered >= LEVEL_BUDGET) {
                 entered = LEVEL_BUDGET + 1;
                 break;
             }
-            // into child c of node from, with nothing saved: the next child taken starts from its
-            // own node; the path above the node is filled in from the links when a hit needs it
-            loadNode(from);
-            searchNode = from;
             intoChild(c);
-            if (top == null && g.childCount > 0 && g.childCount <= LINEAR_LEVEL) expand(tMin, base, -1, from, c);
-            else nearestInLevel(tMin, base);
+            if (top == null && g.childCount > 0 && g.childCount <= LINEAR_LEVEL) {
+                c = expand(tMin, base, -1, searchNode, c);
+            } else {
+                nearestInLevel(tMin, base);
+                c = -1;
+            }
         }
         loadNode(0);
         searching = false;
@@ -363,6 +393,8 @@ public final class Intersector {
 
     /** In a search of {@link #nearestBestFirst}: the node the current child was entered from, and the search's first depth. */
     private int searchNode, searchDepth;
+    /** Whether that search's list is a heap by entry (from the first hit on), or still a stack. */
+    private boolean byEntry;
 
     /** Makes node n's ray, level and depth the current ones (its set-up made again when needed). */
     private void loadNode(int n) {
@@ -377,26 +409,43 @@ public final class Intersector {
 
     /**
      * The current small level in a search of {@link #nearestBestFirst}: its own primitives
-     * tested, and its children whose balls the ray meets added to the list: to the heap once
-     * something is hit, else on top of the stack, nearest last. Its node is {@code me}, or
+     * tested, and its children whose balls the ray meets added to the list: to the heap, or
+     * in a second start before its first hit on top of the stack, nearest last. Its node is {@code me}, or
      * (−1) made when it has a child to add, entered from node {@code parent} by child
-     * {@code child}.
+     * {@code child}. Returns the child the search takes next where that is one of these
+     * (−1: the list decides), which then never goes into the list: the list's next child is
+     * most often the nearest one just found, and its push, pop and node load are saved. The
+     * order of the children taken is the list's all the same: the one taken at once is the
+     * one the list would give next, and the others keep their order among themselves.
      */
-    private void expand(double tMin, int base, int me, int parent, int child) {
+    private int expand(double tMin, int base, int me, int parent, int child) {
         final SceneGeometry lv = g;
         for (int i = 0, first = lv.sphereCount + lv.instanceCount; i < first; i++) nearestPrimitive(i, tMin, base);
-        final int at = LINEAR_LEVEL * depth, n = childEntries(tMin, at);
-        if (n == 0) return;
+        final double[] entry = candidateEntry;
+        final int[] children = candidateChild;
+        final int at = LINEAR_LEVEL * depth, n = childEntries(tMin, at, false);
+        if (n == 0) return -1;
         if (me < 0) me = newNode(parent, child);
-        if (found) { // the list is a heap from now on (nearestBestFirst heapifies it if it was a stack)
-            for (int k = at; k < at + n; k++) pushQueue(candidateEntry[k], me, candidateChild[k]);
-            return;
+        searchNode = me;
+        if (found && !byEntry) { // the first hit of a second start: a queue again
+            byEntry = true;
+            heapify();
+        }
+        if (byEntry) {
+            // the nearest new entry, the first of equal ones (the heap's ties go by the order queued)
+            int m = at;
+            for (int k = at + 1; k < at + n; k++) if (entry[k] < entry[m]) m = k;
+            double e = entry[m];
+            boolean next = e <= best && (queueSize == 0 || key(e) < queue[0]);
+            for (int k = at; k < at + n; k++) if (k != m || !next) pushQueue(entry[k], me, children[k]);
+            return next ? children[m] : -1;
         }
         sortByEntry(at, at + n);
-        for (int k = at + n - 1; k >= at; k--) pushStack(candidateEntry[k], me, candidateChild[k]);
+        for (int k = at + n - 1; k > at; k--) pushStack(entry[k], me, children[k]);
+        return entry[at] <= best ? children[at] : -1; // the stack's top, which it would drop beyond best
     }
 
-    /** Sorts candidates [from, to) by entry distance, equal ones kept in child order (insertion sort: a few). */
+    /** Sorts candidates [from, to) by their key (entry distance, or negated chord), equal ones kept in child order (insertion sort: a few). */
     private void sortByEntry(int from, int to) {
         final double[] entry = candidateEntry;
         final int[] child = candidateChild;
@@ -433,19 +482,30 @@ public final class Intersector {
         return n;
     }
 
-    private void growQueue() {
-        int cap = 2 * queueEntry.length;
-        queueEntry = Arrays.copyOf(queueEntry, cap);
-        queueOrder = Arrays.copyOf(queueOrder, cap);
-        queueNode = Arrays.copyOf(queueNode, cap);
-        queueChildOf = Arrays.copyOf(queueChildOf, cap);
+    /**
+     * A heap key for entry distance e: its bits, the negative ones' turned around, so that
+     * keys compare as longs as the distances do as doubles (−0 taken as +0, which equals it;
+     * NaN never queued: entries come from the ball test's comparisons).
+     */
+    private static long key(double e) {
+        long b = Double.doubleToRawLongBits(e + 0.0);
+        return b ^ ((b >> 63) >>> 1);
+    }
+
+    private static double entryOf(long key) { return Double.longBitsToDouble(key ^ ((key >> 63) >>> 1)); }
+
+    private static int nodeOf(long v) { return (int) v >>> 4; }
+
+    private static int childOf(long v) { return (int) v & 15; }
+
+    private void put(int i, double e, int node, int c) {
+        if (i == queue.length >> 1) queue = Arrays.copyOf(queue, 2 * queue.length);
+        queue[2 * i] = key(e);
+        queue[2 * i + 1] = queued++ << 32 | (long) node << 4 | c;
     }
 
     /** Onto the list as a stack (before the first hit). */
-    private void pushStack(double e, int node, int c) {
-        if (queueSize == queueEntry.length) growQueue();
-        putQueue(queueSize++, e, queued++, node, c);
-    }
+    private void pushStack(double e, int node, int c) { put(queueSize++, e, node, c); }
 
     /** Makes the stack a heap by entry (Floyd's bottom-up construction), for the search after the first hit. */
     private void heapify() {
@@ -453,57 +513,49 @@ public final class Intersector {
     }
 
     private void pushQueue(double e, int node, int c) {
-        if (queueSize == queueEntry.length) growQueue();
-        long order = queued++;
         int i = queueSize++;
+        put(i, e, node, c);
+        final long[] q = queue;
+        long k = q[2 * i], v = q[2 * i + 1];
         while (i > 0) {
             int up = (i - 1) >>> 1;
-            if (!before(e, order, queueEntry[up], queueOrder[up])) break;
-            moveQueue(up, i);
+            if (!before(k, v, q[2 * up], q[2 * up + 1])) break;
+            q[2 * i] = q[2 * up];
+            q[2 * i + 1] = q[2 * up + 1];
             i = up;
         }
-        putQueue(i, e, order, node, c);
+        q[2 * i] = k;
+        q[2 * i + 1] = v;
     }
 
     /** Takes the heap's first entry away. */
     private void popQueue() {
         int last = --queueSize;
         if (last == 0) return;
-        moveQueue(last, 0);
+        queue[0] = queue[2 * last];
+        queue[1] = queue[2 * last + 1];
         siftDown(0, last);
     }
 
     /** Moves entry i of the heap [0, size) down to where it belongs. */
     private void siftDown(int i, int size) {
-        double e = queueEntry[i];
-        long order = queueOrder[i];
-        int node = queueNode[i], c = queueChildOf[i];
+        final long[] q = queue;
+        long k = q[2 * i], v = q[2 * i + 1];
         while (true) {
             int l = 2 * i + 1;
             if (l >= size) break;
-            int r = l + 1, m = r < size && before(queueEntry[r], queueOrder[r], queueEntry[l], queueOrder[l]) ? r : l;
-            if (!before(queueEntry[m], queueOrder[m], e, order)) break;
-            moveQueue(m, i);
+            int m = l + 1 < size && before(q[2 * l + 2], q[2 * l + 3], q[2 * l], q[2 * l + 1]) ? l + 1 : l;
+            if (!before(q[2 * m], q[2 * m + 1], k, v)) break;
+            q[2 * i] = q[2 * m];
+            q[2 * i + 1] = q[2 * m + 1];
             i = m;
         }
-        putQueue(i, e, order, node, c);
+        q[2 * i] = k;
+        q[2 * i + 1] = v;
     }
 
-    private void putQueue(int i, double e, long order, int node, int c) {
-        queueEntry[i] = e;
-        queueOrder[i] = order;
-        queueNode[i] = node;
-        queueChildOf[i] = c;
-    }
-
-    private static boolean before(double e1, long o1, double e2, long o2) { return e1 < e2 || e1 == e2 && o1 < o2; }
-
-    private void moveQueue(int from, int to) {
-        queueEntry[to] = queueEntry[from];
-        queueOrder[to] = queueOrder[from];
-        queueNode[to] = queueNode[from];
-        queueChildOf[to] = queueChildOf[from];
-    }
+    /** Whether entry (k1, v1) comes before (k2, v2): the nearer entry, or of equal ones the one queued first. */
+    private static boolean before(long k1, long v1, long k2, long v2) { return k1 < k2 || k1 == k2 && v1 < v2; }
 
     /**
      * {@link #nearestInSmallLevel} inside a level with a tree that a best-first search
@@ -515,7 +567,7 @@ public final class Intersector {
         for (int i = 0, first = lv.sphereCount + lv.instanceCount; i < first; i++) nearestPrimitive(i, tMin, base);
         final double[] entry = candidateEntry;
         final int[] child = candidateChild;
-        final int at = LINEAR_LEVEL * depth, end = at + childEntries(tMin, at);
+        final int at = LINEAR_LEVEL * depth, end = at + childEntries(tMin, at, false);
         sortByEntry(at, end);
         for (int k = at; k < end && entry[k] <= best; k++) {
             if (entered >= LEVEL_BUDGET) {
@@ -531,10 +583,11 @@ public final class Intersector {
     /**
      * The current level's child instances whose balls the ray may pass through within
      * (tMin, best), in child order, with where it enters each ball ({@link #childBallEntry}'s
-     * test, written out: this loop is most of a deep nested scene's work), into
-     * candidateEntry and candidateChild from {@code at} on; returns how many.
+     * test, written out: this loop is most of a deep nested scene's work), or with
+     * {@code chords} that entry minus where it leaves the ball (the chord's length, negated),
+     * into candidateEntry and candidateChild from {@code at} on; returns how many.
      */
-    private int childEntries(double tMin, int at) {
+    private int childEntries(double tMin, int at, boolean chords) {
         final double[] entry = candidateEntry, b = g.childBall;
         final int[] child = candidateChild;
         final double ox = this.ox, oy = this.oy, oz = this.oz, dx = this.dx, dy = this.dy, dz = this.dz, dd = this.dd;
@@ -547,7 +600,8 @@ public final class Intersector {
             double fd = fx * dx + fy * dy + fz * dz, root = Math.sqrt(Math.max(disc, 0));
             double slack = 1e-9 * (Math.abs(fd) + root) + 1e-9 * Math.sqrt(ddr2);
             if (!(-fd + root + slack >= tMin * dd && -fd - root - slack <= best * dd)) continue;
-            entry[at + n] = Math.max(tMin, (-fd - root - slack) / dd);
+            double e = Math.max(tMin, (-fd - root - slack) / dd);
+            entry[at + n] = chords ? e - (-fd + root + slack) / dd : e;
             child[at + n++] = c;
         }
         return n;
@@ -805,6 +859,7 @@ public final class Intersector {
     /** The search for any occluder of the current ray in (tMin, tMax) in the current level, planes aside, its stack above base. */
     private boolean search(double tMin, double tMax, int base) {
         if (top == null) {
+            if (g.childCount > 0 && g.childCount <= LINEAR_LEVEL) return occludedInSmallLevel(tMin, tMax, base);
             for (int i = 0, n = g.boundedCount(); i < n; i++) if (occludedBy(i, tMin, tMax, base)) return true;
             return false;
         }
@@ -836,6 +891,33 @@ public final class Intersector {
             }
             node = next;
         }
+    }
+
+    /**
+     * {@link #search} in a level without a tree that places at most {@link #LINEAR_LEVEL}
+     * child instances: its spheres and meshes, then the children whose balls the segment
+     * meets, the longest chord through its ball first. Any occluder ends the search, and a
+     * ray that crosses a ball near its middle is the likeliest to meet what is inside: in
+     * the 24-deep cloud of `rt generate nested 24 10 sphere` at 512², the occluded shadow
+     * rays entered 1.39 M child instances this way, 2.17 M nearest ball first and 2.40 M in
+     * the order the children are placed. The answer does not depend on the order.
+     */
+    private boolean occludedInSmallLevel(double tMin, double tMax, int base) {
+        for (int i = 0, first = g.sphereCount + g.instanceCount; i < first; i++) if (occludedBy(i, tMin, tMax, base)) return true;
+        best = tMax; // childEntries' bound
+        final int at = LINEAR_LEVEL * depth, end = at + childEntries(tMin, at, true);
+        sortByEntry(at, end);
+        for (int k = at; k < end; k++) {
+            if (entered >= LEVEL_BUDGET) {
+                entered = LEVEL_BUDGET + 1; // gave up: counted once the query ends
+                return false;
+            }
+            enterLevel(candidateChild[k]);
+            boolean hit = search(tMin, tMax, base);
+            leaveLevel();
+            if (hit) return true;
+        }
+        return false;
     }
 
     private boolean occludedInTopLeaf(int first, int count, double tMin, double tMax, int sp) {

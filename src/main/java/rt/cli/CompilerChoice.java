@@ -103,11 +103,30 @@ final class CompilerChoice {
      */
     static final String RAY_CODE = "\"rt/render/*.*\", \"rt/accel/Intersector*.*\"";
 
+    /**
+     * The helpers of a nested search's step into a level (and Math.max, which the ball test
+     * and the shading use), for C1 to inline where the per-ray code calls them. C1 inlines
+     * nothing over 35 bytes of bytecode on its own, and a call spills every value live in a
+     * register around it; a level entered is a dozen such calls. Inlined (the directive's c1
+     * {@code inline}, which lifts that size limit for these alone), a 24-deep cloud's render
+     * (`rt generate nested 24 10 sphere`, 512², whole process, 3 interleaved runs) took
+     * 2.13–2.21 s against 2.44–2.47 s, its triangle twin 2.53–2.79 s against 2.89–3.19 s.
+     * More (the box, sphere and triangle tests into the tree walks, the heap's sift) gave
+     * nothing more.
+     */
+    static final String C1_INLINE = "\"+java/lang/Math.max\", \"+rt/accel/Intersector.key\", "
+            + "\"+rt/accel/Intersector.entryOf\", \"+rt/accel/Intersector.put\", "
+            + "\"+rt/accel/Intersector.pushStack\", \"+rt/accel/Intersector.pushQueue\", "
+            + "\"+rt/accel/Intersector.popQueue\", \"+rt/accel/Intersector.begin\", "
+            + "\"+rt/accel/Intersector.beginMapped\", \"+rt/accel/Intersector.intoChild\", "
+            + "\"+rt/accel/Intersector.loadNode\", \"+rt/accel/Intersector.newNode\", "
+            + "\"+rt/accel/Intersector.childEntries\", \"+rt/accel/Intersector.sortByEntry\"";
+
     /** Tells the JVM to compile methods matching {@code patterns} (directive syntax, comma-separated) with C1 only; false where it cannot. */
     static boolean keepToC1(String patterns) {
         File directive = null;
         try {
-            directive = writeDirective("[{ match: [" + patterns + "], c2: { Exclude: true } }]");
+            directive = writeDirective("[{ match: [" + patterns + "], c2: { Exclude: true }, c1: { inline: [" + C1_INLINE + "] } }]");
             String answer = DiagnosticCommand.execute("Compiler.directives_add " + directive);
             return answer != null && answer.contains("1 compiler directives added");
         } catch (IOException e) {

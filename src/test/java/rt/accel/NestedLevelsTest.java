@@ -203,4 +203,43 @@ class NestedLevelsTest {
         }
         assertThat(compared).isGreaterThan(7_900);
     }
+
+    @Test
+    @Timeout(60)
+    void aShadowSearchFindsAnOccluderWhereverTheNearestSearchFindsAHit() {
+        // segments from surfaces inside generated clouds (where a shadow ray starts among the
+        // copies beside its surface) and from outside them, in random directions and lengths
+        String[] scenes = {generated("nested", "8", "10", "sphere", "1"), generated("nested", "12", "5", "triangle", "2"),
+            generated("nested", "24", "10", "sphere", "4")};
+        java.util.Random random = new java.util.Random(23);
+        int occluded = 0, clear = 0;
+        for (String text : scenes) {
+            SceneGeometry g = SceneGeometry.of(read(text));
+            Intersector x = new Intersector(g, Intersector.accelerate(g));
+            Hit h = new Hit();
+            for (int i = 0; i < 1500; i++) {
+                double ox = random.nextGaussian(), oy = random.nextGaussian(), oz = random.nextGaussian();
+                double n = 6 / Math.sqrt(ox * ox + oy * oy + oz * oz);
+                ox *= n;
+                oy *= n;
+                oz *= n;
+                if (x.nearest(ox, oy, oz, -ox, -oy, -oz, 0, Double.POSITIVE_INFINITY, h) && random.nextBoolean()) {
+                    ox -= h.t * ox; // a point on the surface the ray from outside hit
+                    oy -= h.t * oy;
+                    oz -= h.t * oz;
+                }
+                double dx = random.nextGaussian(), dy = random.nextGaussian(), dz = random.nextGaussian();
+                double tMin = 1e-7, tMax = random.nextBoolean() ? Double.POSITIVE_INFINITY : 10 * random.nextDouble();
+                long gaveUp = x.abandonedQueries();
+                boolean hit = x.nearest(ox, oy, oz, dx, dy, dz, tMin, tMax, h);
+                boolean blocked = x.occluded(ox, oy, oz, dx, dy, dz, tMin, tMax);
+                if (x.abandonedQueries() > gaveUp) continue;
+                assertThat(blocked).as("segment %d of %s", i, text.lines().findFirst().orElse("")).isEqualTo(hit);
+                if (blocked) occluded++;
+                else clear++;
+            }
+        }
+        assertThat(occluded).isGreaterThan(500);
+        assertThat(clear).isGreaterThan(500);
+    }
 }
