@@ -24,7 +24,7 @@ import rt.scene.Scene;
  * <p>How: a jar cannot give its JVM flags, but the JVM's {@code Compiler.directives_add}
  * diagnostic command (what {@code jcmd PID Compiler.directives_add FILE} sends) can tell it,
  * at run time, not to give rt's per-ray methods ({@link #RAY_CODE}) to C2; they are then compiled by C1 with full
- * optimisation. {@link DiagnosticCommand} says how the command is reached. Where that fails
+ * optimisation, the helpers of {@link #C1_INLINE} inlined into them. {@link DiagnosticCommand} says how the command is reached. Where that fails
  * (another JDK, a JDK from 23 on without {@code --add-opens}, a JVM that refuses the
  * directive) nothing changes but speed. Neither compiler changes a result: Java's floating
  * point is the same in the interpreter, C1 and C2.
