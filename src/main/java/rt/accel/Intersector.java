@@ -54,8 +54,8 @@ public final class Intersector {
     private SceneGeometry[] nodeLevel = new SceneGeometry[64];
     private int[] nodeDepth = new int[64], nodeParent = new int[64], nodeChild = new int[64];
     private int nodeCount;
-    // its list of child instances not yet entered, two longs each (one cache line for both,
-    // where four arrays took four): the entry distance as an ordered key ({@link #key}), and
+    // its list of child instances not yet entered, two longs each, side by side (where four
+    // arrays took four places): the entry distance as an ordered key ({@link #key}), and
     // the order it was queued in, the node it was found from and which child (order << 32 |
     // node << 4 | child: under 2^28 nodes and 16 children, as the budget and LINEAR_LEVEL
     // bound them); a binary min-heap by entry, ties by the order queued (a stack in a second start until its first hit)
@@ -393,7 +393,7 @@ public final class Intersector {
 
     /** In a search of {@link #nearestBestFirst}: the node the current child was entered from, and the search's first depth. */
     private int searchNode, searchDepth;
-    /** Whether that search's list is a heap by entry (from the first hit on), or still a stack. */
+    /** Whether that search's list is a heap by entry, or (a second start before its first hit) a stack. */
     private boolean byEntry;
 
     /** Makes node n's ray, level and depth the current ones (its set-up made again when needed). */
@@ -504,10 +504,10 @@ public final class Intersector {
         queue[2 * i + 1] = queued++ << 32 | (long) node << 4 | c;
     }
 
-    /** Onto the list as a stack (before the first hit). */
+    /** Onto the list as a stack (a second start before its first hit). */
     private void pushStack(double e, int node, int c) { put(queueSize++, e, node, c); }
 
-    /** Makes the stack a heap by entry (Floyd's bottom-up construction), for the search after the first hit. */
+    /** Makes the stack a heap by entry (Floyd's bottom-up construction), for a second start's search after its first hit. */
     private void heapify() {
         for (int i = (queueSize >>> 1) - 1; i >= 0; i--) siftDown(i, queueSize);
     }
