@@ -69,7 +69,7 @@ public final class Intersector {
      */
     static final int LINEAR_LEVEL = 16;
     /**
-     * A query enters at most this many child instances (and the {@link #DIVE_AFTER} of a
+     * A query enters at most this many child instances (and the {@link #DIVE_AFTER} of one
      * best-first start that found nothing). Copies that a ray cannot tell apart — 2^k of them
      * placed within rounding of each other, or all overlapping — would otherwise make one
      * ray's search exponential in the nesting. A cloud of 10²⁴ distinct copies (`rt generate
@@ -83,6 +83,8 @@ public final class Intersector {
     static final long DIVE_AFTER = 1 << 10;
     /** Child instances entered by the current query; queries that ran out of {@link #LEVEL_BUDGET}. */
     private long entered, abandoned;
+    /** Whether the current query's next second start ({@link #nearestBestFirst}) still leaves its first start uncounted. */
+    private boolean freeStartAgain;
 
     // the current ray and its precomputed forms, each made when first needed: the slab tests'
     // reciprocals and near-child signs (boxReady), the watertight test's shear (shearReady)
@@ -346,8 +348,10 @@ public final class Intersector {
                     heapify();
                 } else if (byEntry && !found && entered - enteredBefore >= DIVE_AFTER) {
                     // nothing hit yet: start again, depth first until the first hit, and count
-                    // only what this second start enters against the budget
-                    entered = enteredBefore;
+                    // only what this second start enters against the budget (once a query: a
+                    // query through many such levels counts the later ones' first starts too)
+                    if (freeStartAgain) entered = enteredBefore;
+                    freeStartAgain = false;
                     nodeCount = 1;
                     queueSize = 0;
                     queued = 0;
@@ -652,6 +656,7 @@ public final class Intersector {
         found = false;
         out = hit;
         entered = 0;
+        freeStartAgain = true;
         nearestInLevel(tMin, 0);
         for (int i = 0; i < g.planeCount; i++) {
             double t = plane(i, tMin, best);
