@@ -327,9 +327,9 @@ public final class Intersector {
      * with nothing hit starts again from its first level, with what it entered not counted:
      * the list is then a stack until the first hit, each level's children pushed nearest
      * last, so it runs down to a leaf at once as a depth-first search does, and from that hit
-     * on a queue again. No query of the 24-deep clouds (1 and 4 samples) starts again; each
-     * query of the 30-deep doubling in NestedLevelsTest does, and finds what the depth-first
-     * start found. A level with a tree is searched depth first.
+     * on a queue again. No query of the 24-deep clouds (1 and 4 samples) starts again; the
+     * query through the 30-deep doubling in NestedLevelsTest does, and finds what the
+     * depth-first start found (a dive from where best first had got to found a farther copy). A level with a tree is searched depth first.
      */
     private void nearestBestFirst(double tMin, int base) {
         searching = true;
