@@ -3,7 +3,8 @@
 #   bench/render-instructions.sh "A.jar B.jar ..." scene.rts...
 # Each scene is rendered at 128x128 on one thread, 8 times to warm up (with -Xbatch, so the
 # JIT's decisions are the same every run), then 4 times with callgrind's instrumentation on.
-# The count is reproducible to about 0.05 % from run to run.
+# The count is reproducible to about 0.05 % from run to run. RT_C1=1 keeps the per-ray code to
+# C1 first, as rt does for renders of up to 4e6 rays (CompilerChoice); by default it is C2's.
 set -e
 cd "$(dirname "$0")/.."
 out=$(mktemp -d)
@@ -12,7 +13,7 @@ for scene in "${@:2}"; do
   for jar in $1; do
     mkfifo "$out/in"
     valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file="$out/cg" \
-        java -Xbatch -XX:+UseSerialGC -cp "$jar:$out" RenderInstructions "$scene" 128 8 4 \
+        java -Xbatch -XX:+UseSerialGC ${RT_C1:+-Drt.c1=true} -cp "$jar:$out" RenderInstructions "$scene" 128 8 4 \
         < "$out/in" > "$out/log" 2> "$out/err" &
     exec 3> "$out/in"
     until grep -q ready "$out/log" 2>/dev/null; do sleep 1; done
