@@ -256,14 +256,7 @@ public final class Intersector {
         u[q] = nearSigns; u[q + 1] = kx; u[q + 2] = ky; u[q + 3] = kz;
         u[q + 4] = (boxReady ? 1 : 0) | (shearReady ? 2 : 0);
         savedLevel[depth] = g;
-        // intoChild(c) written out: called here, the JIT left it out of line, and a 24-deep
-        // cloud's render took 3.76 G instructions instead of 3.65 G (bench/render-instructions.sh)
-        entered++;
-        SceneGeometry parent = g;
-        path[depth++] = c;
-        if (!parent.childIdentity[c]) beginMapped(parent.parentToChild, 12 * c);
-        g = parent.childLevel[c];
-        top = levelTop[g.levelId];
+        intoChild(c);
     }
 
     /** Makes child instance c of the current level the current level, the ray mapped into its space; counts it as entered. */
