@@ -685,7 +685,7 @@ public final class SceneGeometry {
             for (Instance i : g.instances()) {
                 Counts c = counts(i.model());
                 bounded = saturated(bounded, c.bounded());
-                planes = saturated(planes, c.planes());
+                if (i.planes()) planes = saturated(planes, c.planes());
             }
             Counts c = new Counts(bounded, planes);
             counts.put(g, c);
@@ -766,7 +766,10 @@ public final class SceneGeometry {
         }
 
         /** Adds what group g places under {@code parent} (g's space → this level's). */
-        void add(Group g, Affine parent) {
+        void add(Group g, Affine parent) { add(g, parent, true); }
+
+        /** As {@link #add(Group, Affine)}; {@code withPlanes} false: none of g's planes (see {@link Instance#planes()}). */
+        void add(Group g, Affine parent, boolean withPlanes) {
             boolean top = parent.isIdentity();
             Affine lastS = null, lastWorld = null;
             for (Surface sf : g.surfaces()) {
@@ -776,7 +779,7 @@ public final class SceneGeometry {
                     lastWorld = top ? lastS : parent.times(lastS);
                 }
                 if (sf instanceof Sphere sp) sphere(sp, lastWorld);
-                else if (sf instanceof Plane pl && world) plane(pl, lastWorld); // a nested level's: see planes()
+                else if (sf instanceof Plane pl && world && withPlanes) plane(pl, lastWorld); // a nested level's: see planes()
             }
             for (Map.Entry<Affine, Integer> e : s.meshes(g).entrySet()) {
                 Affine t = e.getKey();
@@ -784,14 +787,15 @@ public final class SceneGeometry {
             }
             for (Instance i : g.instances()) {
                 Counts c = s.counts(i.model());
-                if (c.bounded() == 0 && (c.planes() == 0 || !world)) continue; // places nothing here
+                boolean planes = world && withPlanes && i.planes() && c.planes() > 0;
+                if (c.bounded() == 0 && !planes) continue; // places nothing here
                 Affine t = top ? i.transform() : parent.times(i.transform());
                 Provenance.Chain outer = chain;
                 if (provenance != null) chain = new Provenance.Chain(i, outer);
                 if (s.flattenEverything || c.bounded() <= s.flattenSmall) {
-                    add(i.model(), t);
+                    add(i.model(), t, withPlanes && i.planes());
                 } else {
-                    if (world && c.planes() > 0) planes(i.model(), t);
+                    if (planes) planes(i.model(), t);
                     int level = s.level(i.model());
                     if (level > 0) child(level, t);
                 }
@@ -803,7 +807,7 @@ public final class SceneGeometry {
         void planes(Group g, Affine toWorld) {
             for (Surface sf : g.surfaces()) if (sf instanceof Plane pl) plane(pl, toWorld.times(sf.transform()));
             for (Instance i : g.instances()) {
-                if (s.counts(i.model()).planes() == 0) continue;
+                if (!i.planes() || s.counts(i.model()).planes() == 0) continue;
                 Provenance.Chain outer = chain;
                 if (provenance != null) chain = new Provenance.Chain(i, outer);
                 planes(i.model(), toWorld.times(i.transform()));

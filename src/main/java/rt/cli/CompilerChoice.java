@@ -68,10 +68,24 @@ final class CompilerChoice {
     /** Lets this JVM's compilers be steered: it was started to run rt ({@link Main#main}). */
     static void steerThisProcess() { ownProcess = true; }
 
-    /** For one scene about to be rendered. */
-    static void forRender(RenderOptions options, Scene scene) {
-        choose(estimatedRays(options, shadowLights(scene)));
+    /** For one scene about to be rendered, which places {@code planes} planes in the world. */
+    static void forRender(RenderOptions options, Scene scene, int planes) {
+        choose(estimatedWork(estimatedRays(options, shadowLights(scene)), planes));
     }
+
+    /**
+     * Rays weighed by what each costs where the scene has many planes, which no box bounds:
+     * every ray tests every plane, at about an eighth of a course scene's whole ray each in
+     * C1's code. So past some 60 planes a 512² render is a long one: C2's plane loop is three
+     * times as fast (512², one light, 3 interleaved whole-process runs each, C1 against C2:
+     * 49 planes 0.25–0.35 s against 0.25–0.26 s; 100: 0.31–0.35 against 0.25–0.30; 256:
+     * 0.63–0.75 against 0.35–0.43; 1000: 2.4–3.1 against 0.9–1.3; 4000: 10.0–11.4 against
+     * 3.3–4.5).
+     */
+    static double estimatedWork(double rays, int planes) { return rays * (1 + planes / PLANES_PER_RAY); }
+
+    /** Plane tests that cost what a course scene's ray does, in C1's code. */
+    static final double PLANES_PER_RAY = 8;
 
     /** For a batch: the options are all that is known; every scene shares the choice. */
     static void forBatch(RenderOptions options) {

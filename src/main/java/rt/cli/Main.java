@@ -302,7 +302,9 @@ public final class Main implements Callable<Integer> {
         long setUpStart = System.nanoTime();
         Renderer renderer = new Renderer(read.scene(), options);
         long choiceStart = System.nanoTime();
-        if (!renderer.nothingToHit()) CompilerChoice.forRender(options, read.scene()); // no rays, no compiler to choose
+        if (!renderer.nothingToHit()) { // no rays, no compiler to choose
+            CompilerChoice.forRender(options, read.scene(), renderer.geometry().planeCount());
+        }
         setUpStart += System.nanoTime() - choiceStart; // the set-up reported is the renderer's alone
         rt.scene.Camera camera = read.scene().camera();
         int lines = read.lines();

@@ -54,12 +54,6 @@ final class SceneResolver {
      * not 10²⁴ copies; resolving is bounded by the input's size, each model resolved once.
      */
     static final int MAX_NESTING = 1000;
-    /**
-     * Planes have no box to bound them, so every copy of a plane is copied out into the
-     * world and tested by every ray: a scene places at most this many (k models that each
-     * instance the previous one twice would otherwise place 2^k planes from a few lines).
-     */
-    static final long MAX_PLACED_PLANES = 1L << 20;
 
     /** A resolved model: its group, how deep instances nest in it, and how many planes it places (at most the limit). */
     private record Built(Group group, int height, long planes) {}
@@ -108,6 +102,7 @@ final class SceneResolver {
         long planes = 0;
         for (Surface s : surfaces) if (s instanceof Plane) planes++;
         int height = 0;
+        PlanesRefused refused = null;
         for (InstanceRef ref : def.instances) {
             ModelDefinition target = ref.definition() != null ? ref.definition() : models.get(ref.name());
             String name = target != null ? target.name : ref.name();
@@ -125,22 +120,52 @@ final class SceneResolver {
                             + "' is singular (it flattens space); instance left out");
                 } else if (model.height() >= MAX_NESTING) {
                     tooDeep(ref, name);
-                } else if (planes + model.planes() > MAX_PLACED_PLANES) { // each model's count is at most the limit: no overflow
-                    diagnostics.error(ref.line(), "io: this instance of '" + name + "' would place " + model.planes()
-                            + " more planes, over the limit of " + MAX_PLACED_PLANES
-                            + " planes in one model or scene (a plane has no bounds, so each copy is tested by every ray);"
-                            + " instance left out");
                 } else {
-                    instances.add(new Instance(name, model.group(), ref.transform(), ref.line()));
-                    planes += model.planes();
+                    // each model's count is at most the limit: the sum cannot overflow
+                    boolean withPlanes = planes + model.planes() <= Scene.MAX_PLACED_PLANES;
+                    if (withPlanes) planes += model.planes();
+                    else if (refused == null) refused = new PlanesRefused(ref.line(), name, model.planes());
+                    else refused.more.add(ref.line());
+                    instances.add(new Instance(name, model.group(), ref.transform(), ref.line(), withPlanes));
                     height = Math.max(height, model.height() + 1);
                 }
             }
         }
+        if (refused != null) refused.report(diagnostics);
         building.remove(def);
         Built b = new Built(new Group(surfaces, triangles, instances), height, planes);
         built.put(def, b);
         return b;
+    }
+
+    /** The io lines of one model placed without their planes: one message, at the first. */
+    private static final class PlanesRefused {
+        /** Later lines named in the message; more are counted. */
+        static final int LINES_NAMED = 5;
+        final int line;
+        final String name;
+        final long planes;
+        final List<Integer> more = new ArrayList<>();
+
+        PlanesRefused(int line, String name, long planes) {
+            this.line = line;
+            this.name = name;
+            this.planes = planes;
+        }
+
+        void report(Diagnostics diagnostics) {
+            StringBuilder text = new StringBuilder("io: this instance of '").append(name).append("' would place ")
+                    .append(planes).append(" more planes, over the limit of ").append(Scene.MAX_PLACED_PLANES)
+                    .append(" planes in one model or scene (a plane has no bounds, so each copy is tested by every ray);")
+                    .append(" it is placed without its planes");
+            if (!more.isEmpty()) {
+                text.append(", as are the instances of ").append(more.size()).append(" later io line")
+                        .append(more.size() == 1 ? "" : "s").append(" that would pass it too (");
+                for (int k = 0; k < Math.min(more.size(), LINES_NAMED); k++) text.append(k == 0 ? "" : ", ").append(more.get(k));
+                text.append(more.size() > LINES_NAMED ? ", …)" : ")");
+            }
+            diagnostics.error(line, text.toString());
+        }
     }
 
     private void tooDeep(InstanceRef ref, String name) {

@@ -26,16 +26,37 @@ public record Group(List<Surface> surfaces, List<Triangles> triangles, List<Inst
     /**
      * Surfaces (spheres, planes and triangles) placed by this group, counting every
      * instance's copies, held at Long.MAX_VALUE; each model counted once, however often it is
-     * placed, so nesting cannot make this walk long.
+     * placed, so nesting cannot make this walk long. An instance placed without its planes
+     * counts its model's other surfaces.
      */
-    public long placedSurfaceCount() { return placed(this, new java.util.IdentityHashMap<>()); }
+    public long placedSurfaceCount() {
+        return placed(this, new java.util.IdentityHashMap<>(), new java.util.IdentityHashMap<>());
+    }
 
-    private static long placed(Group g, java.util.Map<Group, Long> known) {
+    /** Planes placed by this group, counting every instance's copies, held at Long.MAX_VALUE. */
+    public long placedPlaneCount() { return planes(this, new java.util.IdentityHashMap<>()); }
+
+    private static long placed(Group g, java.util.Map<Group, Long> known, java.util.Map<Group, Long> knownPlanes) {
         Long k = known.get(g);
         if (k != null) return k;
         long n = g.surfaces.size() + g.triangleCount();
         for (Instance i : g.instances) {
-            n += placed(i.model(), known);
+            long m = placed(i.model(), known, knownPlanes);
+            if (!i.planes() && m != Long.MAX_VALUE) m -= planes(i.model(), knownPlanes);
+            n += m;
+            if (n < 0) n = Long.MAX_VALUE;
+        }
+        known.put(g, n);
+        return n;
+    }
+
+    private static long planes(Group g, java.util.Map<Group, Long> known) {
+        Long k = known.get(g);
+        if (k != null) return k;
+        long n = 0;
+        for (Surface s : g.surfaces) if (s instanceof Plane) n++;
+        for (Instance i : g.instances) {
+            if (i.planes()) n += planes(i.model(), known);
             if (n < 0) n = Long.MAX_VALUE;
         }
         known.put(g, n);

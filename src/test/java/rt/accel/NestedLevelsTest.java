@@ -128,6 +128,27 @@ class NestedLevelsTest {
         for (int i = 0; i < 6 * 9; i++) assertThat(nested.planes[i]).isEqualTo(flat.planes[i]);
     }
 
+    @Test
+    void instancesPlacedWithoutTheirPlanesStillPlaceTheirSpheresNestedAndFlat() {
+        // m0: a sphere and a plane; m1 places m0 2^12 + 1 times (the last without its plane);
+        // the scene places m1 three times, the last two without planes: 2^12 planes in all
+        long limit = Scene.MAX_PLACED_PLANES;
+        StringBuilder b = new StringBuilder("vv 0 0 8 0 0 -1\ncc 0\nvv 0 0 0 1 0 0\nvv 0 -5 0 0 1 0\nso m0\nss 1\nps 2\neo h\nso m1\n");
+        for (int i = 0; i <= limit; i++) b.append("tx 0.001 0 0\nio m0\n");
+        b.append("eo h\nix\nio m1\ntx 0 1 0\nio m1\ntx 0 1 0\nio m1\n");
+        var r = SceneReader.read(b.toString());
+        assertThat(r.diagnostics()).hasSize(2).allSatisfy(d -> assertThat(d.text()).contains("placed without its planes"));
+        Scene s = r.scene();
+        SceneGeometry nested = SceneGeometry.of(s, 0, 0), flat = SceneGeometry.of(s);
+        assertThat(nested.levelCount()).isPositive();
+        assertThat(flat.levelCount()).isZero();
+        for (SceneGeometry g : List.of(nested, flat)) {
+            assertThat(g.planeCount()).isEqualTo((int) limit);
+            assertThat(g.placedSphereCount()).isEqualTo(3 * (limit + 1));
+        }
+        for (int i = 0; i < 6 * (int) limit; i++) assertThat(nested.planes[i]).isEqualTo(flat.planes[i]);
+    }
+
     /** m_k places m_{k−1} twice, moved by {@code step} (0: the same place). */
     static String doubling(int depth, double step) {
         StringBuilder b = new StringBuilder("vv 0 0 5 0 0 -1\ncc 0\nvv 0 0 0 1 0 0\nso m0\nss 1\neo h\n");

@@ -35,6 +35,14 @@ class CompilerChoiceTest {
                 .isCloseTo(512.0 * 512 * CompilerChoice.ADAPTIVE_SAMPLES * 7, within(0.0));
     }
 
+    @Test
+    void manyPlanesMakeAShortRenderALongOne() {
+        double rays = CompilerChoice.estimatedRays(new RenderOptions(512, 512, 1, Mode.REFERENCE, 2), 1);
+        assertThat(CompilerChoice.estimatedWork(rays, 0)).isCloseTo(rays, within(0.0));
+        assertThat(CompilerChoice.estimatedWork(rays, 2)).as("a course scene's plane or two").isLessThan(CompilerChoice.C1_RAY_LIMIT);
+        assertThat(CompilerChoice.estimatedWork(rays, 256)).as("every ray tests all 256").isGreaterThan(CompilerChoice.C1_RAY_LIMIT);
+    }
+
     /** How the JVM of {@link #run} is started. */
     enum Jvm {
         /** as {@code java -jar rt.jar} starts it: the command reached through sun.misc.Unsafe */

@@ -8,9 +8,12 @@ import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import rt.parse.SceneReader;
+import rt.scene.Scene;
 
 /**
  * The command line on hostile input: --strict refuses any input with diagnostics (exit 1, no
@@ -59,6 +62,31 @@ class HostileCliTest {
         assertThat(r.code()).isZero();
         assertThat(r.err()).isEmpty();
         assertThat(Files.size(r.out())).isGreaterThan(0);
+    }
+
+    /**
+     * Models nested 20 deep, ten copies each of a sphere and a plane: 10²⁰ planes asked for,
+     * which every ray would test (2^20 of them once took over ten minutes at 512²). Each model
+     * past the plane limit says so once; its instances keep their spheres.
+     */
+    @Test
+    @org.junit.jupiter.api.Timeout(60)
+    void nestedPlanesStopAtTheLimitWithAMessagePerModelAndTheSpheresStay() throws IOException {
+        StringBuilder b = new StringBuilder("vv 0 0 5 0 0 -1\ncc 0\nvv 0 0 0 0.3 0 0\nvv 0 -2 0 0 1 0\nso m0\nss 1\nps 2\neo h\n");
+        for (int k = 1; k <= 20; k++) {
+            b.append("so m").append(k).append('\n');
+            for (int c = 0; c < 10; c++) b.append("ix\nrx 0 ").append(36 * c).append(" 0\ntx 0.2 0 0\nhx 0.5 0 0 0 0 0.5 0 0 0 0 0.5 0\nio m")
+                    .append(k - 1).append('\n');
+            b.append("eo h\n");
+        }
+        Run r = run(b.append("ix\nio m20\n").toString());
+        assertThat(r.code()).isZero();
+        List<String> lines = r.err().lines().toList();
+        // m4 is the first model past 2^12 planes (10⁴); m4 … m20 say so once each
+        assertThat(lines).hasSize(17).allSatisfy(l -> assertThat(l).matches(r::isMessage).contains("placed without its planes"));
+        Scene scene = SceneReader.read(Files.readString(r.in())).scene();
+        assertThat(scene.root().placedPlaneCount()).isLessThanOrEqualTo(Scene.MAX_PLACED_PLANES);
+        assertThat(scene.root().placedSurfaceCount()).as("10²⁰ spheres, the count held at the largest long").isEqualTo(Long.MAX_VALUE);
     }
 
     @Test

@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import org.junit.jupiter.api.Test;
 import rt.parse.Diagnostic.Severity;
+import rt.scene.Scene;
 
 /**
  * Model instancing from hostile input: a chain of models far deeper than any real scene must
@@ -61,16 +62,37 @@ class HostileNestingTest {
     }
 
     @Test
-    void doublingPlanesStopAtThePlaneLimitWithOneMessagePerLine() {
+    void doublingPlanesStopAtThePlaneLimitWithOneMessagePerModel() {
         StringBuilder sb = new StringBuilder("vv 0 0 -5 0 1 0\nso m0\nps 0\neo h\n");
         for (int i = 1; i <= 60; i++) sb.append("so m").append(i).append("\nio m").append(i - 1).append("\nio m").append(i - 1).append("\neo h\n");
         sb.append("io m60\n");
         ReadResult r = SceneReader.read(sb.toString());
-        assertThat(r.diagnostics()).isNotEmpty().allSatisfy(d -> assertThat(d.text()).contains("over the limit of "
-                + SceneResolver.MAX_PLACED_PLANES + " planes"));
+        // m13 is the first to refuse (2^12 planes in each m12); the instances above it are all kept, without planes beyond the limit
+        assertThat(r.diagnostics()).hasSize(60 - 12).allSatisfy(d -> assertThat(d.text()).contains("over the limit of "
+                + Scene.MAX_PLACED_PLANES + " planes").contains("placed without its planes"));
         assertThat(r.diagnostics()).extracting(d -> d.line()).doesNotHaveDuplicates();
-        long placed = r.scene().root().placedSurfaceCount();
-        assertThat(placed).isLessThanOrEqualTo(SceneResolver.MAX_PLACED_PLANES).isGreaterThan(SceneResolver.MAX_PLACED_PLANES / 4);
+        assertThat(r.scene().root().placedPlaneCount()).isEqualTo(Scene.MAX_PLACED_PLANES);
+        assertThat(r.scene().root().placedSurfaceCount()).isEqualTo(Scene.MAX_PLACED_PLANES);
+        assertThat(height(r.scene().root())).isEqualTo(61);
+    }
+
+    @Test
+    void anInstanceOverThePlaneLimitStillPlacesItsSpheresAndOneMessageNamesItsLines() {
+        // m0: a sphere and a plane; m1 places m0 2^12 + 3 times: the last three without their plane
+        int n = (int) Scene.MAX_PLACED_PLANES + 3;
+        StringBuilder sb = new StringBuilder("vv 0 0 -5 0 1 0\nso m0\nss 0\nps 0\neo h\nso m1\n");
+        for (int i = 0; i < n; i++) sb.append("tx 0.01 0 0\nio m0\n");
+        sb.append("eo h\nio m1\n");
+        ReadResult r = SceneReader.read(sb.toString());
+        int firstRefused = 6 + 2 * (n - 3) + 2; // line of the io after the 2^12 that fit
+        assertThat(r.diagnostics()).singleElement().satisfies(d -> {
+            assertThat(d.severity()).isEqualTo(Severity.ERROR);
+            assertThat(d.line()).isEqualTo(firstRefused);
+            assertThat(d.text()).contains("'m0' would place 1 more planes").contains("placed without its planes")
+                    .contains("2 later io lines that would pass it too (" + (firstRefused + 2) + ", " + (firstRefused + 4) + ")");
+        });
+        assertThat(r.scene().root().placedPlaneCount()).isEqualTo(Scene.MAX_PLACED_PLANES);
+        assertThat(r.scene().root().placedSurfaceCount()).isEqualTo(n + Scene.MAX_PLACED_PLANES);
     }
 
     @Test
@@ -87,9 +109,15 @@ class HostileNestingTest {
         assertThat(r.scene().root().placedSurfaceCount()).isEqualTo(3_200_000L);
     }
 
-    private static int height(rt.scene.Group g) {
+    /** How deep instances nest below g, each model measured once (a doubling chain shares its models). */
+    private static int height(rt.scene.Group g) { return height(g, new java.util.IdentityHashMap<>()); }
+
+    private static int height(rt.scene.Group g, java.util.Map<rt.scene.Group, Integer> known) {
+        Integer k = known.get(g);
+        if (k != null) return k;
         int h = 0;
-        for (rt.scene.Instance i : g.instances()) h = Math.max(h, 1 + height(i.model()));
+        for (rt.scene.Instance i : g.instances()) h = Math.max(h, 1 + height(i.model(), known));
+        known.put(g, h);
         return h;
     }
 }
