@@ -30,7 +30,8 @@ class Tracer {
     /** Shadow rays in reference mode ignore occluders this close (in segment parameter), as the course's solution did. */
     static final double REFERENCE_SHADOW_EPSILON = 0.001;
     /**
-     * Secondary rays leave the surface by this much times max(1, |o|∞, |x|∞) (RTS-SPEC §3, §5):
+     * Secondary rays leave the surface by this much times max(|o|∞, |x|∞), at least 1 in
+     * reference mode ({@link #magnitude}; RTS-SPEC §3, §5):
      * 2^-40 ≈ 9e-13 is thousands of ulps of that magnitude, far above the error of x = o + t·d,
      * and at |x| = 10^4 only 1e-8, so a radius-0.0001 object there renders as it does at the
      * origin (1e-9 moved its shadow edges by a tenth of its radius). The reference images are
@@ -448,10 +449,18 @@ class Tracer {
         v[11] = z + mz;
     }
 
-    /** max(1, |o|∞, |x|∞): x = o + t·d is accurate to a few ulps of this (RTS-SPEC §5). */
-    private static double magnitude(double ox, double oy, double oz, double x, double y, double z) {
+    /**
+     * max(|o|∞, |x|∞): x = o + t·d is accurate to a few ulps of this (RTS-SPEC §5). Reference
+     * mode holds it at 1 or more, the offset 1e-9·max(1, |x|) that reproduces the course's
+     * pictures; precise mode does not, so that a scene scaled down (by a transform, or models
+     * nested deep) is offset in proportion: with the floor, the whole 24-deep triangle cloud
+     * scaled by 10⁻⁶ let 1 % of its pixels' light through its 10⁻¹⁵-sized leaves. A floor at
+     * the smallest normal double keeps the offset above 0.
+     */
+    private double magnitude(double ox, double oy, double oz, double x, double y, double z) {
         double m = Math.max(Math.abs(ox), Math.max(Math.abs(oy), Math.abs(oz)));
-        return Math.max(1, Math.max(m, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z)))));
+        m = Math.max(m, Math.max(Math.abs(x), Math.max(Math.abs(y), Math.abs(z))));
+        return Math.max(s.precise ? Double.MIN_NORMAL : 1, m);
     }
 
     /**

@@ -70,4 +70,22 @@ class ScaleInvarianceTest {
         report.forEach(System.out::println);
         assertThat(total).as("pixels of precise-mode renders that depend on scale or place").isZero();
     }
+
+    /**
+     * Below the radii the format's four decimals can write: numbers in exponent form, or a
+     * transform (models nested deep scale their leaves by the product of their transforms).
+     * Precise mode's offset follows the scene down; reference mode's stops at 2^-40, the
+     * course's rule, so it is not asserted there.
+     */
+    @Test
+    void preciseModeGivesTheSamePictureFarBelowTheFormatsSmallestRadius() {
+        Image unit = Scenes.render(scene(1, new double[3]), Mode.PRECISE, SIZE);
+        for (double r : new double[] {1e-9, 1e-40, 1e-90}) {
+            assertThat(differing(unit, Scenes.render(scene(r, new double[3]), Mode.PRECISE, SIZE)))
+                    .as("pixels that differ at r = %s", r).isZero();
+            double[] c = {3 * r, -2 * r, r};
+            assertThat(differing(unit, Scenes.render(scene(r, c), Mode.PRECISE, SIZE)))
+                    .as("pixels that differ at r = %s, moved by a few r", r).isZero();
+        }
+    }
 }
