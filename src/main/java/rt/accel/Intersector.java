@@ -645,22 +645,31 @@ public final class Intersector {
     public boolean nearest(double ox, double oy, double oz, double dx, double dy, double dz,
             double tMin, double tMax, Hit hit) {
         begin(ox, oy, oz, dx, dy, dz);
-        best = tMax;
+        // Planes first: the nearest one bounds the search of the levels, which then skips
+        // whatever lies beyond it (the floor under a scene hides half of it from most rays).
+        // A surface at the plane's very t still wins, as when the planes came last (searched
+        // up to nextUp(t), and taken over a plane only when strictly nearer).
+        double planeT = tMax;
+        int plane = -1;
+        for (int i = 0; i < g.planeCount; i++) {
+            double t = plane(i, tMin, planeT);
+            if (t < planeT) {
+                planeT = t;
+                plane = i;
+            }
+        }
+        best = plane < 0 ? tMax : Math.nextUp(planeT);
         found = false;
         out = hit;
         entered = 0;
         freeStartAgain = true;
         nearestInLevel(tMin, 0);
-        for (int i = 0; i < g.planeCount; i++) {
-            double t = plane(i, tMin, best);
-            if (t < best) {
-                best = t;
-                hit.t = t;
-                hit.kind = Hit.PLANE;
-                hit.index = i;
-                hit.depth = 0;
-                found = true;
-            }
+        if (!found && plane >= 0) {
+            hit.t = planeT;
+            hit.kind = Hit.PLANE;
+            hit.index = plane;
+            hit.depth = 0;
+            found = true;
         }
         out = null;
         if (entered > LEVEL_BUDGET) abandoned++;

@@ -91,6 +91,26 @@ class IntersectorTest {
     }
 
     @Test
+    void aSurfaceAtAPlanesVeryDistanceWinsOverThePlaneAndOneBeyondItLoses() {
+        // the plane y = −1, a triangle lying in it, one below it, a sphere above it; the planes
+        // bound the search of the rest, which must still take a surface at the plane's t
+        SceneGeometry g = geometry("vv 0 -1 0 0 2 0\nps 0\n"
+                + "vv -1 -1 -3 0 0 0\nvv 1 -1 -3 0 0 0\nvv 0 -1 0 0 0 0\nts 1 2 3\n"
+                + "vv -1 -2 -3 0 0 0\nvv 1 -2 -3 0 0 0\nvv 0 -2 0 0 0 0\nts 4 5 6\n"
+                + "vv 3 -0.5 -2 0.2 0 0\nss 7\n");
+        Intersector x = new Intersector(g, null);
+        Hit h = new Hit();
+        assertThat(x.nearest(0, 0, 0, 0, -1, -2, 0, INF, h)).isTrue(); // meets y = −1 at t = 1 exactly, inside the triangle
+        assertThat(h.t).isEqualTo(1);
+        assertThat(h.kind).as("the coplanar triangle, as when the planes were tested last").isEqualTo(Hit.TRIANGLE);
+        assertThat(x.nearest(0, 0, 0, 2, -1, -2, 0, INF, h)).isTrue(); // outside the triangle: the plane, not the one below
+        assertThat(h.kind).isEqualTo(Hit.PLANE);
+        assertThat(x.nearest(0, 0, 0, 3, -0.5, -2, 0, INF, h)).isTrue(); // the sphere before the plane
+        assertThat(h.kind).isEqualTo(Hit.SPHERE);
+        assertThat(x.nearest(0, 0, 0, 0, -1, -2, 0, 0.5, h)).as("nothing before tMax").isFalse();
+    }
+
+    @Test
     void occlusionRespectsTheOpenInterval() {
         SceneGeometry g = geometry("vv 0 0 -10 1 0 0\nss 0\n");
         Intersector x = new Intersector(g, null);
