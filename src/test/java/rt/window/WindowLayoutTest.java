@@ -47,7 +47,10 @@ class WindowLayoutTest {
         ViewWindow.onEventThread(() -> layout[0].setBeside(null));
         settle(() -> frame.getContentPane().getWidth() == alone.width);
         ViewWindow.onEventThread(() -> layout[0].setBelow(null));
-        settle(() -> frame.getContentPane().getSize().equals(alone));
+        // the content pane can reach its old size a layout pass before the view gives back the
+        // panel's rows (seen once: 200×165 for a moment), so wait for both
+        settle(() -> frame.getContentPane().getSize().equals(alone) && view.getSize().equals(new Dimension(200, 150)));
+        assertThat(onEdt(() -> frame.getContentPane().getSize())).isEqualTo(alone);
         assertThat(onEdt(() -> view.getSize())).isEqualTo(new Dimension(200, 150));
         assertThat(onEdt(() -> layout[0].below() == null && layout[0].beside() == null)).isTrue();
     }
