@@ -40,7 +40,8 @@ class WindowLayoutTest {
         ViewWindow.onEventThread(() -> layout[0].setBelow(below));
         settle(() -> frame.getContentPane().getHeight() > alone.height);
         ViewWindow.onEventThread(() -> layout[0].setBeside(beside));
-        settle(() -> frame.getContentPane().getWidth() == alone.width + 120);
+        settle(() -> frame.getContentPane().getWidth() == alone.width + 120 && view.getSize().equals(new Dimension(200, 150)));
+        assertThat(onEdt(() -> frame.getContentPane().getWidth())).isEqualTo(alone.width + 120);
         assertThat(onEdt(() -> view.getSize())).isEqualTo(new Dimension(200, 150));
         assertThat(onEdt(() -> frame.getContentPane().getHeight())).isGreaterThan(alone.height);
         assertThat(onEdt(() -> below.getWidth())).isEqualTo(320);
