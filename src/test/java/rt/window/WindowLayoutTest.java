@@ -57,15 +57,21 @@ class WindowLayoutTest {
     }
 
     /**
-     * Waits (up to 10 s) for the window to reach a size: the X server confirms each resize
-     * later, and without a window manager a late confirmation of an earlier one can undo the
-     * latest on the Java side, for good (seen once in CI: the window left at the width of the
-     * resize before the last two, when both panels were taken away in one go). So the test
-     * resizes once at a time, each confirmed before the next.
+     * Waits (up to 10 s) for the window to reach a size and keep it for {@link #STEADY_MS}:
+     * the X server confirms each resize later, and without a window manager (Xvfb in CI) a
+     * late confirmation of an earlier one can undo the latest on the Java side, for good
+     * (seen in CI: the window left at the width of the resize before the last two, when both
+     * panels were taken away in one go; and here, 2026-12-25: the width back at 200 just
+     * after it had reached 320). So the test resizes once at a time, and only once the one
+     * before has held, its confirmations in.
      */
     private static void settle(java.util.function.Supplier<Boolean> reached) {
         long end = System.nanoTime() + 10_000_000_000L;
-        while (!onEdt(reached) && System.nanoTime() < end) {
+        long heldSince = -1;
+        while (System.nanoTime() < end) {
+            if (!onEdt(reached)) heldSince = -1;
+            else if (heldSince < 0) heldSince = System.nanoTime();
+            else if (System.nanoTime() - heldSince >= STEADY_MS * 1_000_000L) break;
             try {
                 Thread.sleep(10);
             } catch (InterruptedException e) {
@@ -75,4 +81,7 @@ class WindowLayoutTest {
         }
         ViewWindow.onEventThread(() -> {}); // and the layout that follows
     }
+
+    /** How long a size must hold before the next resize. */
+    static final long STEADY_MS = 300;
 }
