@@ -30,36 +30,32 @@ public record Group(List<Surface> surfaces, List<Triangles> triangles, List<Inst
      * counts its model's other surfaces.
      */
     public long placedSurfaceCount() {
-        return placed(this, new java.util.IdentityHashMap<>(), new java.util.IdentityHashMap<>());
+        long[] c = placed(this, new java.util.IdentityHashMap<>());
+        return saturated(c[0] + c[1]);
     }
 
     /** Planes placed by this group, counting every instance's copies, held at Long.MAX_VALUE. */
-    public long placedPlaneCount() { return planes(this, new java.util.IdentityHashMap<>()); }
+    public long placedPlaneCount() { return placed(this, new java.util.IdentityHashMap<>())[1]; }
 
-    private static long placed(Group g, java.util.Map<Group, Long> known, java.util.Map<Group, Long> knownPlanes) {
-        Long k = known.get(g);
+    /** Spheres and triangles, and planes, that g places, each held at Long.MAX_VALUE; each model walked once. */
+    private static long[] placed(Group g, java.util.Map<Group, long[]> known) {
+        long[] k = known.get(g);
         if (k != null) return k;
-        long n = g.surfaces.size() + g.triangleCount();
-        for (Instance i : g.instances) {
-            long m = placed(i.model(), known, knownPlanes);
-            if (!i.planes() && m != Long.MAX_VALUE) m -= planes(i.model(), knownPlanes);
-            n += m;
-            if (n < 0) n = Long.MAX_VALUE;
+        long bounded = g.triangleCount(), planes = 0;
+        for (Surface s : g.surfaces) {
+            if (s instanceof Plane) planes++;
+            else bounded++;
         }
-        known.put(g, n);
-        return n;
+        for (Instance i : g.instances) {
+            long[] m = placed(i.model(), known);
+            bounded = saturated(bounded + m[0]);
+            if (i.planes()) planes = saturated(planes + m[1]);
+        }
+        long[] c = {bounded, planes};
+        known.put(g, c);
+        return c;
     }
 
-    private static long planes(Group g, java.util.Map<Group, Long> known) {
-        Long k = known.get(g);
-        if (k != null) return k;
-        long n = 0;
-        for (Surface s : g.surfaces) if (s instanceof Plane) n++;
-        for (Instance i : g.instances) {
-            if (i.planes()) n += planes(i.model(), known);
-            if (n < 0) n = Long.MAX_VALUE;
-        }
-        known.put(g, n);
-        return n;
-    }
+    /** A sum of two counts at most Long.MAX_VALUE each, held there rather than wrapping. */
+    private static long saturated(long sum) { return sum < 0 ? Long.MAX_VALUE : sum; }
 }
